@@ -1,0 +1,9 @@
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/lama_version.h @ONLY)
+
+lama_library(lama_cli_lib
+  SOURCES output.cc cmd_check.cc
+  DEPS lama_model nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11)
+
+add_executable(lama main.cc)
+target_link_libraries(lama PRIVATE lama_cli_lib)
+set_target_properties(lama PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,14 @@
+#pragma once
+// Subcommands of `lama`. Each Register* adds its subcommand to the app; when the user picks it,
+// CLI11 calls back and the command's runner is stored in *run, which main() calls after parsing.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace lama::cli {
+
+using Runner = std::function<int()>;
+
+void RegisterCheck(CLI::App& app, Runner* run);
+
+}  // namespace lama::cli

@@ -1,0 +1,26 @@
+#pragma once
+// Shared printing helpers for the CLI: JSON for models, and writing result files whole or not at
+// all.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/geometry/part.h"
+#include "engine/geometry/rigid_transform.h"
+#include "engine/model/robot_model.h"
+#include "engine/model/scene_model.h"
+
+namespace lama::cli {
+
+nlohmann::json ToJson(const Eigen::Vector3d& v);
+nlohmann::json RotationToJson(const Eigen::Matrix3d& R);  // 3x3, row-major
+nlohmann::json PoseToJson(const RigidTransform& X);       // {position, rotation, angles_deg}
+nlohmann::json PartToJson(const Part& part, const SceneModel* scene);
+nlohmann::json SceneToJson(const SceneModel& scene);
+nlohmann::json RobotToJson(const RobotModel& robot);
+
+// Writes `contents` to `path` atomically: a temporary file in the same directory, flushed and
+// renamed over the target. Throws InputError when the directory cannot be written.
+void WriteFileAtomically(const std::string& path, const std::string& contents);
+
+}  // namespace lama::cli

@@ -1,0 +1,14 @@
+lama_library(lama_common SOURCES common/error.cc)
+
+lama_library(lama_geometry
+  SOURCES geometry/rigid_transform.cc geometry/primitive.cc geometry/feature.cc geometry/part.cc
+  DEPS lama_common Eigen3::Eigen)
+
+lama_library(lama_constraints
+  SOURCES constraints/placement.cc
+  DEPS lama_geometry)
+
+lama_library(lama_model
+  SOURCES model/yaml_io.cc model/scene_model.cc model/robot_model.cc model/scene_loader.cc
+          model/robot_loader.cc model/scenario_loader.cc
+  DEPS lama_geometry lama_constraints lama_reader yaml-cpp)

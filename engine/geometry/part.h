@@ -1,0 +1,102 @@
+#pragma once
+// Parts: trees of primitive components (thesis II.2.2, Fig 1.5).
+//
+// A part's frame P is the frame of its root component (the first component, placed relative to
+// nothing). Every other component is placed relative to a parent component, by LINK (offset and
+// angles, II.3) or by symbolic constraints resolved to the same transform when the part is built.
+// Components are stored parent-first, so a single forward pass computes every X_PC.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/common/source_location.h"
+#include "engine/geometry/feature.h"
+#include "engine/geometry/primitive.h"
+#include "engine/geometry/rigid_transform.h"
+
+namespace lama {
+
+struct Component {
+  std::string name;  // upper-cased, unique within the part
+  std::vector<std::string>
+      aliases;  // other names the thesis uses (SMALL-END-HOLE for PIN-END-HOLE)
+  Primitive primitive;
+  int parent = -1;            // index of the parent component; -1 for the root
+  RigidTransform X_parent_C;  // pose in the parent component's frame (identity for the root)
+  RigidTransform X_PC;        // pose in the part frame
+  std::string material;       // empty: the part's material
+  SourceLocation loc;         // where it is defined
+
+  bool HasName(std::string_view upper_name) const;
+};
+
+// Mass properties of a part from its materials' densities; holes remove the mass of the volume
+// they cut from their host (their parent component).
+struct MassProperties {
+  double mass_kg = 0.0;
+  Eigen::Vector3d com_P = Eigen::Vector3d::Zero();          // center of mass in P (in)
+  Eigen::Matrix3d inertia_com_P = Eigen::Matrix3d::Zero();  // about the com, in P (kg in^2)
+};
+
+// A feature of a component of a part, named as in the thesis: (COMPONENT FEATURE).
+struct FeatureRef {
+  int component = -1;
+  FeatureKind kind = FeatureKind::kCenter;
+};
+
+class Part {
+ public:
+  std::string name;                  // upper-cased
+  std::vector<std::string> aliases;  // e.g. PIN for PISTON-PIN
+  std::string material;              // default material of the components
+  std::vector<Component> components;
+  SourceLocation loc;
+
+  bool HasName(std::string_view upper_name) const;
+  // Index of the component named `upper_name` (or an alias), or -1.
+  int FindComponent(std::string_view upper_name) const;
+  const Component& component(int index) const {
+    return components.at(static_cast<std::size_t>(index));
+  }
+
+  // Recomputes X_PC for every component from X_parent_C (components are parent-first).
+  void UpdatePoses();
+  // The feature's frame in P, or nothing when the component has no such feature.
+  std::optional<RigidTransform> FeatureFrame(const FeatureRef& ref) const;
+
+  // Mass properties from the density (g/cm^3) of each component's material.
+  template <typename DensityOf>
+  MassProperties ComputeMass(DensityOf density_g_cm3) const;
+
+  // Bounding box of the positive components in P: (min, max).
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> BoundingBox() const;
+};
+
+// Mass properties of a single primitive in its own frame: volume-weighted, density g/cm^3.
+MassProperties PrimitiveMass(const Primitive& primitive, double density_g_cm3);
+// Sums (or, with sign -1, subtracts) `part` placed at X_PC into `total` (parallel axis theorem).
+void AccumulateMass(const MassProperties& part, const RigidTransform& X_PC, double sign,
+                    MassProperties* total);
+
+template <typename DensityOf>
+MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
+  MassProperties total;
+  for (const Component& c : components) {
+    const std::string& mat = c.material.empty() ? material : c.material;
+    // A hole removes its host's material.
+    std::string removed = mat;
+    if (c.primitive.is_hole() && c.parent >= 0) {
+      const Component& host = component(c.parent);
+      removed = host.material.empty() ? material : host.material;
+    }
+    const double density = density_g_cm3(c.primitive.is_hole() ? removed : mat);
+    AccumulateMass(PrimitiveMass(c.primitive, density), c.X_PC, c.primitive.is_hole() ? -1 : 1,
+                   &total);
+  }
+  return total;
+}
+
+}  // namespace lama

@@ -1,0 +1,1 @@
+# planner/: assembly/, pickplace/, feedback/ (issues #6-#8).

@@ -1,0 +1,1 @@
+# renders/: offscreen rendering, video and reports (issue #9).

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests, one executable per module, labelled with the module.
+lama_test(geometry_test LABEL engine
+  SOURCES engine/rigid_transform_test.cc engine/feature_test.cc engine/part_test.cc
+  DEPS lama_geometry lama_model)
+lama_test(model_test LABEL engine
+  SOURCES engine/scene_loader_test.cc engine/placement_test.cc
+  DEPS lama_model)
+lama_test(reader_test LABEL llama
+  SOURCES llama/reader_test.cc
+  DEPS lama_reader)
+
+# End-to-end tests drive the `lama` executable.
+add_library(lama_cli_runner STATIC e2e/cli_runner.cc)
+target_include_directories(lama_cli_runner PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(lama_cli_runner PUBLIC LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  LAMA_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(lama_cli_runner PUBLIC lama_options)
+lama_test(e2e_check_test LABEL e2e
+  SOURCES e2e/check_test.cc
+  DEPS lama_cli_runner lama_geometry nlohmann_json::nlohmann_json)
+add_dependencies(e2e_check_test lama)

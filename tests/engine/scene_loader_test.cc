@@ -1,0 +1,221 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/common/error.h"
+#include "engine/common/units.h"
+#include "engine/model/loader.h"
+
+namespace lama {
+namespace {
+
+std::string Source(const std::string& rel) { return std::string(LAMA_SOURCE_DIR) + "/" + rel; }
+
+// Expects loading `yaml` to throw InputError at line:col with `fragment` in the message.
+void ExpectError(const std::string& yaml, int line, int col, const std::string& fragment) {
+  try {
+    LoadSceneText(yaml, "inline.yaml");
+    ADD_FAILURE() << "expected an error containing: " << fragment;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_EQ(e.where().col, col) << e.what();
+    EXPECT_NE(e.message().find(fragment), std::string::npos) << e.what();
+  }
+}
+
+constexpr const char* kHeader =
+    "materials: {m: {density: 1}}\nparts:\n  - name: A\n    material: m\n";
+
+TEST(SceneLoaderTest, LoadsThePistonParts) {
+  const SceneModel s = LoadScene(Source("scenes/enya15_parts.yaml"));
+  ASSERT_EQ(s.parts.size(), 3u);
+  const Part& rod = s.part(s.FindPart("ROD"));
+  EXPECT_EQ(rod.name, "PISTON-ROD");
+  EXPECT_EQ(rod.components.size(), 5u);
+  EXPECT_EQ(rod.FindComponent("SMALL-END-HOLE"), rod.FindComponent("PIN-END-HOLE"));
+  // The pin's radial clearance in the rod's small-end hole is 0.0005 in (thesis I.1).
+  const Part& pin = s.part(s.FindPart("PIN"));
+  const double hole = rod.component(rod.FindComponent("PIN-END-HOLE")).primitive.radius;
+  EXPECT_NEAR(hole - pin.component(0).primitive.radius, 0.0005, 1e-12);
+  // The piston has its pin-hole and a cavity of two cylindrical holes and a cuboid (Fig 2.1).
+  const Part& piston = s.part(s.FindPart("PISTON"));
+  int cyl_holes = 0, box_holes = 0;
+  for (const Component& c : piston.components) {
+    cyl_holes += c.primitive.type == PrimitiveType::kCylinderHole;
+    box_holes += c.primitive.type == PrimitiveType::kCuboidHole;
+  }
+  EXPECT_EQ(cyl_holes, 3);  // pin-hole + two cavity cylinders
+  EXPECT_EQ(box_holes, 1);
+  // Masses come from the densities: the pin is steel, about 1.4 g.
+  EXPECT_NEAR(s.PartMass(s.FindPart("PIN")).mass_kg,
+              kPi * 0.0805 * 0.0805 * 0.55 * kCubicCmPerCubicInch * 7.85 / 1000, 1e-12);
+}
+
+TEST(SceneLoaderTest, IncludesAndPlacements) {
+  const SceneModel s = LoadScene(Source("scenes/piston_start.yaml"));
+  EXPECT_EQ(s.parts.size(), 3u);
+  ASSERT_TRUE(s.vise.has_value());
+  EXPECT_EQ(s.placements.size(), 3u);
+  // The pin lies on the table: AGAINST (SIDE) (TABLE TOP) puts its axis a radius above the top.
+  const Placement* pin = s.PlacementOf(s.FindPart("PIN"));
+  ASSERT_NE(pin, nullptr);
+  EXPECT_NEAR(pin->X_FP.translation().z(), 0.0805, 1e-12);
+  EXPECT_NEAR(pin->X_FP.rotation().col(2).z(), 0.0, 1e-12);
+  EXPECT_NEAR(pin->X_FP.translation().x(), 0.0, 1e-12);
+  EXPECT_NEAR(pin->X_FP.translation().y(), -1.5, 1e-12);
+  // The piston stands on its crown (TOP against the table): its z axis points down.
+  const Placement* piston = s.PlacementOf(s.FindPart("PISTON"));
+  EXPECT_NEAR(piston->X_FP.rotation().col(2).z(), -1.0, 1e-12);
+  EXPECT_NEAR(piston->X_FP.translation().z(), 0.275, 1e-12);
+  EXPECT_NEAR(piston->uncertainty.angle, Degrees(5), 1e-15);
+}
+
+TEST(SceneLoaderTest, MillimetersAndAngleUnits) {
+  const SceneModel s = LoadSceneText(R"(
+units: mm
+materials: {m: {density: 1}}
+parts:
+  - name: A
+    material: m
+    components:
+      - {name: B, type: cuboid, size: [25.4, 12.7, 1 in]}
+      - {name: C, type: cylinder, radius: 2.54, length: 25.4,
+         link: {to: B, offset: [0, 0, 25.4], angles: [90 deg, -pi/2, 0.25 rad]}}
+)",
+                                     "mm.yaml");
+  const Part& a = s.part(0);
+  EXPECT_NEAR(a.component(0).primitive.size.x(), 1.0, 1e-15);
+  EXPECT_NEAR(a.component(0).primitive.size.y(), 0.5, 1e-15);
+  EXPECT_NEAR(a.component(0).primitive.size.z(), 1.0, 1e-15);
+  EXPECT_NEAR(a.component(1).primitive.radius, 0.1, 1e-15);
+  EXPECT_NEAR(a.component(1).X_parent_C.translation().z(), 1.0, 1e-15);
+  const Eigen::Matrix3d R = RotationFromAngles(kPi / 2, -kPi / 2, 0.25);
+  EXPECT_LT((a.component(1).X_parent_C.rotation() - R).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(SceneLoaderTest, LocatedErrors) {
+  const std::string h = kHeader;
+  ExpectError(h + "    components: [{name: X, type: cone, size: [1, 1, 1]}]\n", 5, 34,
+              "unknown primitive type 'cone'");
+  ExpectError(h + "    components: [{name: X, type: cuboid, size: [1, -1, 1]}]\n", 5, 52,
+              "expected a positive length, got a negative value");
+  ExpectError(h + "    components: [{name: X, type: cylinder, radius: 1}]\n", 5, 18,
+              "missing key 'length'");
+  ExpectError(h + "    components: [{name: X, type: cylinder, radius: 1, length: .inf}]\n", 5, 63,
+              "finite");
+  ExpectError(h + "    components:\n      - {name: X, type: cuboid, size: [1, 1, 1]}\n"
+                  "      - {name: Y, type: cuboid, size: [1, 1, 1], link: {to: Q}}\n",
+              7, 61, "link to a component that does not exist: Q");
+  ExpectError(h + "    components:\n      - {name: X, type: cuboid, size: [1, 1, 1]}\n"
+                  "      - {name: Y, type: cuboid, size: [1, 1, 1], link: {to: Y}}\n",
+              7, 61, "cannot be placed relative to itself");
+  ExpectError(h + "    components: [{name: X, type: cuboid-hole, size: [1, 1, 1]}]\n", 5, 18,
+              "is a hole");
+  ExpectError("parts: [{name: A, components: [{name: X, type: cuboid, size: [1, 1, 1]}]}]\n", 1, 32,
+              "has no material");
+}
+
+TEST(SceneLoaderTest, ConstraintErrorsPointIntoTheString) {
+  const std::string h = kHeader;
+  ExpectError(h + "    components:\n      - {name: X, type: cuboid, size: [1, 1, 1]}\n"
+                  "      - {name: Y, type: cuboid, size: [1, 1, 1],\n"
+                  "         constraints: [\"(AGAINST (Y BOTTOM) (X TOPP))\"]}\n",
+              8, 48, "unknown feature TOPP of X");
+  ExpectError(h + "    components:\n      - {name: X, type: cuboid, size: [1, 1, 1]}\n"
+                  "      - {name: Y, type: cuboid, size: [1, 1, 1],\n"
+                  "         constraints: [\"(TOUCHING (Y BOTTOM) (X TOP))\"]}\n",
+              8, 26, "unknown constraint TOUCHING");
+}
+
+TEST(SceneLoaderTest, MissingFile) {
+  try {
+    LoadScene("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, "/nonexistent/scene.yaml");
+    EXPECT_NE(e.message().find("no such file"), std::string::npos);
+  }
+}
+
+TEST(SceneLoaderTest, AliasBombIsRefusedQuickly) {
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  char prev = 'a';
+  for (char c = 'b'; c <= 'k'; ++c) {
+    bomb += std::string(1, c) + ": &" + c + " [";
+    for (int i = 0; i < 10; ++i) bomb += std::string(i ? ", *" : "*") + prev;
+    bomb += "]\n";
+    prev = c;
+  }
+  bomb += "parts: *k\n";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(LoadSceneText(bomb, "bomb.yaml"), InputError);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+}
+
+TEST(SceneLoaderTest, SaveThenLoadGivesTheSameModel) {
+  const SceneModel a = LoadScene(Source("scenes/piston_start.yaml"));
+  const std::string text = SaveSceneYaml(a);
+  const SceneModel b = LoadSceneText(text, "saved.yaml");
+  ASSERT_EQ(a.parts.size(), b.parts.size());
+  for (std::size_t p = 0; p < a.parts.size(); ++p) {
+    const Part& pa = a.parts[p];
+    const Part& pb = b.parts[p];
+    EXPECT_EQ(pa.name, pb.name);
+    EXPECT_EQ(pa.aliases, pb.aliases);
+    EXPECT_EQ(pa.material, pb.material);
+    ASSERT_EQ(pa.components.size(), pb.components.size());
+    for (std::size_t i = 0; i < pa.components.size(); ++i) {
+      const Component& ca = pa.components[i];
+      const Component& cb = pb.components[i];
+      EXPECT_EQ(ca.name, cb.name);
+      EXPECT_EQ(ca.primitive.type, cb.primitive.type);
+      EXPECT_EQ(ca.primitive.size, cb.primitive.size);
+      EXPECT_EQ(ca.primitive.radius, cb.primitive.radius);
+      EXPECT_EQ(ca.primitive.length, cb.primitive.length);
+      EXPECT_EQ(ca.parent, cb.parent);
+      EXPECT_TRUE(ca.X_PC.IsApprox(cb.X_PC, 1e-14)) << ca.name;
+    }
+  }
+  ASSERT_EQ(a.placements.size(), b.placements.size());
+  for (std::size_t i = 0; i < a.placements.size(); ++i) {
+    EXPECT_EQ(a.placements[i].part, b.placements[i].part);
+    EXPECT_TRUE(a.placements[i].X_FP.IsApprox(b.placements[i].X_FP, 1e-14));
+    EXPECT_EQ(a.placements[i].uncertainty.angle, b.placements[i].uncertainty.angle);
+  }
+  EXPECT_EQ(a.fixtures.size(), b.fixtures.size());
+  EXPECT_EQ(a.friction.size(), b.friction.size());
+  EXPECT_EQ(a.vise->pivot_T, b.vise->pivot_T);
+  // Saving again gives the same text: the writer is stable.
+  EXPECT_EQ(SaveSceneYaml(b), text);
+}
+
+TEST(RobotLoaderTest, LittleRobot) {
+  const RobotModel r = LoadRobot(Source("robots/little_robot.yaml"));
+  EXPECT_TRUE(r.HasAxis(Axis::kX) && r.HasAxis(Axis::kVRY) && r.HasAxis(Axis::kVG));
+  EXPECT_FALSE(r.HasAxis(Axis::kRX));
+  EXPECT_FALSE(r.HasAxis(Axis::kRY));
+  EXPECT_DOUBLE_EQ(r.axis(Axis::kX).accuracy, 0.005);  // thesis I.1
+  EXPECT_DOUBLE_EQ(r.axis(Axis::kX).resolution, 0.001);
+  EXPECT_NEAR(r.axis(Axis::kVRY).max, kPi / 2, 1e-15);
+  EXPECT_TRUE(r.Parameter("detect-contact").has_value());
+  EXPECT_LT(*r.Parameter("detect-contact"), *r.Parameter("emergency-stop"));
+}
+
+TEST(ScenarioLoaderTest, PistonAssembly) {
+  const Scenario s = LoadScenario(Source("scenarios/piston_assembly.yaml"));
+  ASSERT_EQ(s.description.size(), 3u);
+  EXPECT_EQ(s.description[0].op, "INSERT");
+  ASSERT_TRUE(s.plan.has_value());
+  EXPECT_EQ(s.plan->size(), 13u);
+  EXPECT_EQ((*s.plan)[1].op, "PLACE-IN-VISE");
+  EXPECT_EQ(s.goal.size(), 2u);
+  EXPECT_EQ(s.goal[0].Head(), "FITS-IN");
+  // Locations point into the scenario file.
+  EXPECT_EQ(s.description[0].loc.file, Source("scenarios/piston_assembly.yaml"));
+  EXPECT_GT(s.description[1].loc.line, s.description[0].loc.line);
+}
+
+}  // namespace
+}  // namespace lama
