@@ -6,9 +6,12 @@ lama_library(lama_geometry
 
 lama_library(lama_constraints
   SOURCES constraints/placement.cc
-  DEPS lama_geometry)
+  DEPS lama_geometry lama_reader)
 
 lama_library(lama_model
   SOURCES model/yaml_io.cc model/scene_model.cc model/robot_model.cc model/scene_loader.cc
           model/robot_loader.cc model/scenario_loader.cc
   DEPS lama_geometry lama_constraints lama_reader yaml-cpp)
+
+# Constraints evaluated on actual poses (goal checks); needs the scene model.
+lama_library(lama_goal SOURCES constraints/goal.cc DEPS lama_model fmt::fmt)

@@ -1,2 +1,3 @@
-# robots/: the robot description files (*.yaml) and, from issue #3, the Robot interface and the
-# simulated Little Robot.
+# robots/: the robot description files (*.yaml), the Robot interface the LLAMA runtime drives
+# (robot.h), and the simulated Little Robot (issue #3).
+lama_library(lama_robot SOURCES robot.cc DEPS lama_model)

@@ -6,8 +6,8 @@ lama_test(geometry_test LABEL engine
   SOURCES engine/rigid_transform_test.cc engine/feature_test.cc engine/part_test.cc
   DEPS lama_geometry lama_model)
 lama_test(model_test LABEL engine
-  SOURCES engine/scene_loader_test.cc engine/placement_test.cc
-  DEPS lama_model)
+  SOURCES engine/scene_loader_test.cc engine/placement_test.cc engine/goal_test.cc
+  DEPS lama_model lama_goal)
 lama_test(reader_test LABEL llama
   SOURCES llama/reader_test.cc
   DEPS lama_reader)
