@@ -23,8 +23,9 @@ TEST(CheckCliTest, PistonScenarioIsValid) {
 }
 
 TEST(CheckCliTest, ShippedScenesAndRobotsAreValid) {
-  for (const char* f : {"scenes/enya15_parts.yaml", "scenes/little_robot_cell.yaml",
-                        "scenes/piston_start.yaml", "robots/little_robot.yaml"}) {
+  for (const char* f :
+       {"scenes/enya15_parts.yaml", "scenes/little_robot_cell.yaml", "scenes/piston_start.yaml",
+        "scenes/rod_over_pin.yaml", "robots/little_robot.yaml", "scenarios/rod_on_pin.yaml"}) {
     CliResult r = RunLama({"check", f});
     EXPECT_EQ(r.exit_code, 0) << f << ": " << r.err;
   }
