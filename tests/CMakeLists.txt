@@ -12,6 +12,10 @@ lama_test(reader_test LABEL llama
   SOURCES llama/reader_test.cc
   DEPS lama_reader)
 
+lama_test(strategy_test LABEL feedback
+  SOURCES feedback/strategy_test.cc
+  DEPS lama_strategy)
+
 # End-to-end tests drive the `lama` executable.
 add_library(lama_cli_runner STATIC e2e/cli_runner.cc)
 target_include_directories(lama_cli_runner PUBLIC ${PROJECT_SOURCE_DIR})

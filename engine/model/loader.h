@@ -41,6 +41,10 @@ std::string SaveSceneYaml(const SceneModel& scene);
 // or goal against the scene: [PART], [PART COMPONENT], ([PART] FEATURE), constraint heads.
 void ValidateAssemblyForm(const sexpr::Node& form, const SceneModel& scene);
 
+// Whether `upper_name` is a constraint or combinator of the thesis's repertoire (III.4-III.5), or
+// one of the unit forms used inside constraints (INCH, RADIAN, ...).
+bool IsConstraintName(const std::string& upper_name);
+
 // Parses a description or plan: a list of steps (one S-expression each).
 std::vector<AssemblyStep> ParseAssemblySteps(const std::vector<sexpr::Node>& forms,
                                              const SceneModel& scene);

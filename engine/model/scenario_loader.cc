@@ -153,6 +153,10 @@ void ValidateForm(const sexpr::Node& form, const SceneModel& scene, bool constra
 
 }  // namespace
 
+bool IsConstraintName(const std::string& upper_name) {
+  return ConstraintNames().count(upper_name) != 0;
+}
+
 const sexpr::Node* AssemblyStep::Arg(const std::string& key) const {
   auto it = args.find(key);
   return it == args.end() ? nullptr : &it->second;
