@@ -22,3 +22,8 @@ lama_test(e2e_check_test LABEL e2e
   SOURCES e2e/check_test.cc
   DEPS lama_cli_runner lama_geometry nlohmann_json::nlohmann_json)
 add_dependencies(e2e_check_test lama)
+
+# renders/: meshes, images, the offscreen renderer, golden pictures, frames and video.
+lama_test(render_test LABEL render
+  SOURCES render/part_mesh_test.cc
+  DEPS lama_render lama_model)
