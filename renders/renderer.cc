@@ -240,6 +240,10 @@ struct Renderer::Impl {
   Image Render(const RenderSnapshot& s, const CameraOptions& camera) {
     gl.BeginFrame();
     SetUpState();
+    // glClear honours the write masks: open them all first.
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
     glClearStencil(0);
     glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     DrawBackground();
@@ -281,6 +285,7 @@ struct Renderer::Impl {
       if (!s.parts[i].present) continue;
       if (options.cutaway && scene.parts[i].has_holes) {
         if (next_bit > 0x80) {
+          glStencilMask(0xFF);
           glClear(GL_STENCIL_BUFFER_BIT);
           next_bit = 1;
         }

@@ -25,5 +25,5 @@ add_dependencies(e2e_check_test lama)
 
 # renders/: meshes, images, the offscreen renderer, golden pictures, frames and video.
 lama_test(render_test LABEL render
-  SOURCES render/part_mesh_test.cc
-  DEPS lama_render lama_model)
+  SOURCES render/part_mesh_test.cc render/renderer_test.cc render/video_test.cc
+  DEPS lama_render lama_model nlohmann_json::nlohmann_json)
