@@ -1,1 +1,7 @@
 find_package(benchmark REQUIRED)
+
+# Rendering frames per second at 640x480 (issue #9: goal >= 30).
+add_executable(render_bench render_bench.cc)
+target_link_libraries(render_bench PRIVATE lama_render lama_model benchmark::benchmark)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
