@@ -69,6 +69,7 @@ std::vector<std::string> WrapText(const std::string& text, int max_chars, int ma
   if (truncated && !lines.empty()) {
     std::string& last = lines.back();
     if (last.size() + 3 > width) last = last.substr(0, width > 3 ? width - 3 : 0);
+    while (!last.empty() && last.back() == ' ') last.pop_back();
     last += "...";
   }
   return lines;

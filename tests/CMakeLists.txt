@@ -26,6 +26,7 @@ add_dependencies(e2e_check_test lama)
 # renders/: meshes, images, the offscreen renderer, golden pictures, frames and video.
 lama_test(render_test LABEL render
   SOURCES render/part_mesh_test.cc render/renderer_test.cc render/video_test.cc
+          render/image_test.cc
   DEPS lama_render lama_model nlohmann_json::nlohmann_json)
 lama_test(render_cli_test LABEL render LABELS e2e
   SOURCES render/render_cli_test.cc
