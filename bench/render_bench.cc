@@ -26,6 +26,11 @@ const testing::InsertionFixture& Fixture() {
   return fx;
 }
 
+void SetFps(benchmark::State& state) {
+  state.counters["fps"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // Args: camera (0 overview, 1 close-up), samples.
 void BM_Render(benchmark::State& state) {
   const auto& fx = Fixture();
@@ -45,8 +50,7 @@ void BM_Render(benchmark::State& state) {
     const Image image = r.Render(fx.At((frame++ % 100) * 0.01), cam);
     benchmark::DoNotOptimize(image.rgba.data());
   }
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  SetFps(state);
   state.SetLabel(std::string(state.range(0) == 0 ? "overview" : "closeup") + ", " +
                  std::to_string(o.samples) + " samples, 640x480");
 }
@@ -60,29 +64,29 @@ BENCHMARK(BM_Render)
     ->MinTime(2.0)
     ->UseRealTime();
 
-void BM_WritePng(benchmark::State& state) {
+// One 640x480 close-up frame of the insertion.
+Image SampleFrame() {
   const auto& fx = Fixture();
-  RenderOptions o;
-  Renderer r(fx.scenario.scene, &fx.scenario.robot, o);
-  const Image image = r.Render(fx.At(0.5), CameraOptions::Closeup());
+  Renderer r(fx.scenario.scene, &fx.scenario.robot, RenderOptions{});
+  return r.Render(fx.At(0.5), CameraOptions::Closeup());
+}
+
+void BM_WritePng(benchmark::State& state) {
+  const Image image = SampleFrame();
   const std::string path =
       (std::filesystem::temp_directory_path() / "lama_render_bench.png").string();
   for (auto _ : state) WritePng(path, image);
   std::filesystem::remove(path);
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  SetFps(state);
 }
 BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_VideoFrame(benchmark::State& state) {
-  const auto& fx = Fixture();
-  RenderOptions o;
-  Renderer r(fx.scenario.scene, &fx.scenario.robot, o);
-  const Image image = r.Render(fx.At(0.5), CameraOptions::Closeup());
+  const Image image = SampleFrame();
   const std::string path =
       (std::filesystem::temp_directory_path() / "lama_render_bench.mp4").string();
   {
-    VideoWriter video(path, o.width, o.height, 25);
+    VideoWriter video(path, image.width, image.height, 25);
     int i = 0;
     for (auto _ : state) {
       video.Write(image, i, i / 25.0);
@@ -91,8 +95,7 @@ void BM_VideoFrame(benchmark::State& state) {
     video.Close();  // inside the measurement's scope: encoding the tail is part of the cost
   }
   std::filesystem::remove(path);
-  state.counters["fps"] =
-      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  SetFps(state);
 }
 BENCHMARK(BM_VideoFrame)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(100);
 

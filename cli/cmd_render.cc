@@ -6,7 +6,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -37,13 +36,22 @@ struct RenderCliOptions {
   throw InputError(SourceLocation{flag, 0, 0}, message);
 }
 
+// "640x480" (or "640X480") to pixels.
 std::pair<int, int> ParseSize(const std::string& text) {
-  static const std::regex re(R"(^\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*$)");
-  std::smatch m;
-  if (!std::regex_match(text, m, re)) {
+  const std::size_t x = text.find_first_of("xX");
+  auto number = [](const std::string& digits, int* out) {
+    if (digits.empty() || digits.size() > 5) return false;
+    for (char c : digits) {
+      if (c < '0' || c > '9') return false;
+    }
+    *out = std::stoi(digits);
+    return true;
+  };
+  int w = 0, h = 0;
+  if (x == std::string::npos || !number(text.substr(0, x), &w) || !number(text.substr(x + 1), &h)) {
     Bad("--size", "expected WIDTHxHEIGHT in pixels, such as 640x480, got '" + text + "'");
   }
-  return {std::stoi(m[1]), std::stoi(m[2])};
+  return {w, h};
 }
 
 int RunRender(const RenderCliOptions& opt) {

@@ -36,15 +36,17 @@ Part MakePart(std::vector<Component> components) {
   return p;
 }
 
+double TriangleArea(const Mesh& m, std::size_t t) {
+  Eigen::Vector3d v[3];
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 3; ++i) v[k][i] = m.positions[9 * t + 3 * k + i];
+  }
+  return (v[1] - v[0]).cross(v[2] - v[0]).norm() / 2;
+}
+
 double TotalArea(const Mesh& m) {
   double a = 0;
-  for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    Eigen::Vector3d v[3];
-    for (int k = 0; k < 3; ++k) {
-      for (int i = 0; i < 3; ++i) v[k][i] = m.positions[9 * t + 3 * k + i];
-    }
-    a += (v[1] - v[0]).cross(v[2] - v[0]).norm() / 2;
-  }
+  for (std::size_t t = 0; t < m.triangle_count(); ++t) a += TriangleArea(m, t);
   return a;
 }
 
@@ -164,11 +166,7 @@ TEST(PartMeshTest, HoleWallsGetTheHoleColor) {
   const Mesh m = BuildPartMesh(p, kSides, colors);
   double hole_area = 0, outer_area = 0;
   for (std::size_t t = 0; t < m.triangle_count(); ++t) {
-    Eigen::Vector3d v[3];
-    for (int k = 0; k < 3; ++k) {
-      for (int i = 0; i < 3; ++i) v[k][i] = m.positions[9 * t + 3 * k + i];
-    }
-    const double a = (v[1] - v[0]).cross(v[2] - v[0]).norm() / 2;
+    const double a = TriangleArea(m, t);
     (m.colors[9 * t + 2] > 0.5f ? hole_area : outer_area) += a;
   }
   EXPECT_NEAR(hole_area, 2 * (0.4 + 0.3), 1e-6);

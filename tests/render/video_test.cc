@@ -70,12 +70,20 @@ std::string FreshDir(const std::string& name) {
   return dir;
 }
 
-TEST(FrameRecorderTest, FramesAtAFixedRateInSimulatedTime) {
-  const InsertionFixture fx;
-  Renderer r(fx.scenario.scene, &fx.scenario.robot, Small());
-  FrameRecorder rec(r, CameraOptions::Closeup(), 10.0);
+// A close-up recording at 10 frames per second into a FakeSink.
+struct Recording {
+  InsertionFixture fx;
+  Renderer renderer{fx.scenario.scene, &fx.scenario.robot, Small()};
+  FrameRecorder rec{renderer, CameraOptions::Closeup(), 10.0};
   FakeSink sink;
-  rec.AddSink(&sink);
+  Recording() { rec.AddSink(&sink); }
+};
+
+TEST(FrameRecorderTest, FramesAtAFixedRateInSimulatedTime) {
+  Recording r;
+  const InsertionFixture& fx = r.fx;
+  FrameRecorder& rec = r.rec;
+  const FakeSink& sink = r.sink;
   int offered = 0;
   // A physics step of 0.5 ms for 1 s: frames at 0, 0.1, ..., 1.0.
   for (int i = 0; i <= 2000; ++i) {
@@ -98,11 +106,10 @@ TEST(FrameRecorderTest, FramesAtAFixedRateInSimulatedTime) {
 }
 
 TEST(FrameRecorderTest, SkippedFrameTimesRepeatThePreviousFrame) {
-  const InsertionFixture fx;
-  Renderer r(fx.scenario.scene, &fx.scenario.robot, Small());
-  FrameRecorder rec(r, CameraOptions::Closeup(), 10.0);
-  FakeSink sink;
-  rec.AddSink(&sink);
+  Recording r;
+  const InsertionFixture& fx = r.fx;
+  FrameRecorder& rec = r.rec;
+  const FakeSink& sink = r.sink;
   rec.Offer(fx.At(0.0));
   rec.Offer(fx.At(0.35));  // frames 1, 2 repeat frame 0; frame 3 shows t = 0.35
   const RenderSnapshot last = fx.At(0.42);
