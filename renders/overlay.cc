@@ -170,7 +170,11 @@ void DrawOverlays(Image* image, const RenderSnapshot& s, const View& view,
   if (o.contacts) {
     for (const ContactMarker& m : s.contacts) {
       const auto p = view.Project(m.p_T, image->width, image->height);
-      if (!p) continue;
+      // Off the picture (or nearly in the eye's plane, where the projection blows up): skipped.
+      if (!p || !(p->x() > -50 && p->x() < image->width + 50 && p->y() > -50 &&
+                  p->y() < image->height + 50)) {
+        continue;
+      }
       DrawMarker(image, *p, m.kind, scale);
       (m.kind == ContactMarker::Kind::kPredicted ? has_predicted : has_observed) = true;
     }

@@ -11,6 +11,7 @@
 // Overlays (renders/overlay.h) are drawn last.
 //
 // Determinism: the same snapshot, options and camera give the same pixels on the same machine.
+// A renderer owns an OpenGL context: use it from one thread at a time.
 
 #include <memory>
 #include <string>

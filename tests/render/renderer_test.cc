@@ -124,6 +124,25 @@ TEST(RendererTest, SizeAndSamplesAreHonoured) {
   EXPECT_NE(r.gl_renderer().find("llvmpipe"), std::string::npos) << r.gl_renderer();
 }
 
+TEST(RendererTest, TinyPicturesAndStrayMarkersAreSafe) {
+  // Overlays larger than the picture are clipped; markers behind the eye, in its plane or far
+  // off the picture are skipped.
+  const InsertionFixture fx;
+  RenderOptions o;
+  o.width = o.height = 16;
+  Renderer r(fx.scenario.scene, &fx.scenario.robot, o);
+  RenderSnapshot s = fx.At(0.7);
+  const View view = r.ViewFor(s, CameraOptions::Closeup());
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(view.eye_T + 1e-9 * view.Forward()), Eigen::Vector3d(view.eye_T),
+        Eigen::Vector3d(view.eye_T - view.Forward()), Eigen::Vector3d(1e6, 1e6, 0)}) {
+    s.contacts.push_back({p, ContactMarker::Kind::kObserved});
+  }
+  s.statement = std::string(300, 'M');
+  const Image image = r.Render(s, CameraOptions::Closeup());
+  EXPECT_EQ(image.width, 16);
+}
+
 TEST(RendererTest, RejectsBadOptions) {
   RenderOptions o;
   o.width = 8;
