@@ -3,6 +3,8 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/lama_version.h @ONLY
 lama_library(lama_cli_lib
   SOURCES output.cc cmd_check.cc
   DEPS lama_model nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11)
+target_sources(lama_cli_lib PRIVATE cmd_exec.cc)
+target_link_libraries(lama_cli_lib PUBLIC lama_llama lama_goal lama_robot_factory)
 
 add_executable(lama main.cc)
 target_link_libraries(lama PRIVATE lama_cli_lib)

@@ -1,3 +1,8 @@
 # robots/: the robot description files (*.yaml), the Robot interface the LLAMA runtime drives
 # (robot.h), and the simulated Little Robot (issue #3).
 lama_library(lama_robot SOURCES robot.cc DEPS lama_model)
+
+# A kinematic stand-in robot (boxes in configuration space, exact forces) for fast tests of the
+# LLAMA runtime (issue #4), and the one place `lama exec` makes its robot.
+lama_library(lama_kinematic_robot SOURCES kinematic_robot.cc DEPS lama_robot lama_model fmt::fmt)
+lama_library(lama_robot_factory SOURCES robot_factory.cc DEPS lama_kinematic_robot)

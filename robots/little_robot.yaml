@@ -42,6 +42,8 @@ parameters:                 # LLAMA's parameter table (V.3.2): newtons unless no
   inserting-force: 2.0
   edge-finding-force: 0.3
   contact-force: 0.3
+  force-tolerance: 0.1      # LLAMA's `=` on forces holds within this (5 sigma of the noise, V.1.1)
+  torque-tolerance: 0.002   # N m: `=` on RFORCE (4 sigma of the torque noise)
 
 time_limit: 0.5             # s without perceptible motion ends a motion by TIME (V.3.2)
 still_speed: 0.002          # in/s: slower than this is "no perceptible motion"

@@ -22,3 +22,8 @@ lama_test(e2e_check_test LABEL e2e
   SOURCES e2e/check_test.cc
   DEPS lama_cli_runner lama_geometry nlohmann_json::nlohmann_json)
 add_dependencies(e2e_check_test lama)
+
+# LLAMA: checker, interpreter, kinematic robot, and the golden table of programs (issue #4).
+lama_test(llama_test LABEL llama
+  SOURCES llama/golden_test.cc
+  DEPS lama_llama lama_kinematic_robot lama_model)
