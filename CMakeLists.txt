@@ -21,6 +21,17 @@ option(LAMA_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(LamaTargets)
 
+# Fuzzing (scripts/fuzz.sh): every library is instrumented for libFuzzer's coverage and built with
+# ASan + UBSan; only the fuzz targets link libFuzzer itself.
+if(LAMA_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "LAMA_BUILD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -49,4 +60,7 @@ if(LAMA_BUILD_TESTS)
 endif()
 if(LAMA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(LAMA_BUILD_FUZZ)
+  add_subdirectory(tests/llama/fuzz)
 endif()

@@ -97,7 +97,8 @@ int RunExec(const ExecOptions& opt) {
   CountingSink sink(opt.trace.empty() ? nullptr : &trace);
   llama::RunOptions run_options;
   run_options.max_statements = opt.max_statements;
-  const llama::RunResult result = llama::Run(*checked.program, *robot, params, &sink, run_options);
+  const llama::RunResult result =
+      llama::RunProgram(*checked.program, *robot, params, &sink, run_options);
   if (!opt.trace.empty()) WriteFileAtomically(opt.trace, trace.text());
 
   std::optional<GoalResult> goal;

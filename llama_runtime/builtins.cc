@@ -1,6 +1,7 @@
 #include "llama_runtime/builtins.h"
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,19 @@ Value Sqrt(const Value* a, int) {
   return Value::Number(std::sqrt(x));
 }
 
+Value Sin(const Value* a, int) {
+  return Value::Number(std::sin(ExpectNumber(a[0], "SIN's argument")));
+}
+Value Cos(const Value* a, int) {
+  return Value::Number(std::cos(ExpectNumber(a[0], "COS's argument")));
+}
+// (ATAN y) or Maclisp's (ATAN y x): the angle of (x, y), in (-pi, pi].
+Value Atan(const Value* a, int n) {
+  const double y = ExpectNumber(a[0], "ATAN's argument");
+  if (n == 1) return Value::Number(std::atan(y));
+  return Value::Number(std::atan2(y, ExpectNumber(a[1], "ATAN's argument")));
+}
+
 template <typename Cmp>
 Value Compare(const Value* a, int n, const char* what) {
   for (int i = 0; i + 1 < n; ++i) {
@@ -94,18 +108,19 @@ Value EqFn(const Value* a, int) { return Value::Bool(Eq(a[0], a[1])); }
 Value ListFn(const Value* a, int n) { return Value::List(std::vector<Value>(a, a + n)); }
 
 constexpr Builtin kBuiltins[] = {
-    {"+", 0, -1, true, Type::kNumber, Add},          {"+$", 0, -1, true, Type::kNumber, Add},
-    {"-", 1, -1, true, Type::kNumber, Subtract},     {"-$", 1, -1, true, Type::kNumber, Subtract},
-    {"*", 0, -1, true, Type::kNumber, Multiply},     {"*$", 0, -1, true, Type::kNumber, Multiply},
-    {"/", 1, -1, true, Type::kNumber, Divide},       {"//$", 1, -1, true, Type::kNumber, Divide},
-    {"ABS", 1, 1, true, Type::kNumber, Abs},         {"MIN", 1, -1, true, Type::kNumber, Min},
-    {"MAX", 1, -1, true, Type::kNumber, Max},        {"SQRT", 1, 1, true, Type::kNumber, Sqrt},
-    {"<", 2, -1, true, Type::kBool, Less},           {">", 2, -1, true, Type::kBool, Greater},
-    {"=", 2, -1, true, Type::kBool, NumEqual},       {"<=", 2, -1, true, Type::kBool, LessEq},
-    {">=", 2, -1, true, Type::kBool, GreaterEq},     {"LESSP", 2, -1, true, Type::kBool, Less},
-    {"GREATERP", 2, -1, true, Type::kBool, Greater}, {"NOT", 1, 1, false, Type::kBool, Not},
-    {"NULL", 1, 1, false, Type::kBool, Not},         {"EQ", 2, 2, false, Type::kBool, EqFn},
-    {"LIST", 0, -1, false, Type::kList, ListFn},
+    {"+", 0, -1, true, Type::kNumber, Add},      {"+$", 0, -1, true, Type::kNumber, Add},
+    {"-", 1, -1, true, Type::kNumber, Subtract}, {"-$", 1, -1, true, Type::kNumber, Subtract},
+    {"*", 0, -1, true, Type::kNumber, Multiply}, {"*$", 0, -1, true, Type::kNumber, Multiply},
+    {"/", 1, -1, true, Type::kNumber, Divide},   {"//$", 1, -1, true, Type::kNumber, Divide},
+    {"ABS", 1, 1, true, Type::kNumber, Abs},     {"MIN", 1, -1, true, Type::kNumber, Min},
+    {"MAX", 1, -1, true, Type::kNumber, Max},    {"SQRT", 1, 1, true, Type::kNumber, Sqrt},
+    {"SIN", 1, 1, true, Type::kNumber, Sin},     {"COS", 1, 1, true, Type::kNumber, Cos},
+    {"ATAN", 1, 2, true, Type::kNumber, Atan},   {"<", 2, -1, true, Type::kBool, Less},
+    {">", 2, -1, true, Type::kBool, Greater},    {"=", 2, -1, true, Type::kBool, NumEqual},
+    {"<=", 2, -1, true, Type::kBool, LessEq},    {">=", 2, -1, true, Type::kBool, GreaterEq},
+    {"LESSP", 2, -1, true, Type::kBool, Less},   {"GREATERP", 2, -1, true, Type::kBool, Greater},
+    {"NOT", 1, 1, false, Type::kBool, Not},      {"NULL", 1, 1, false, Type::kBool, Not},
+    {"EQ", 2, 2, false, Type::kBool, EqFn},      {"LIST", 0, -1, false, Type::kList, ListFn},
 };
 
 }  // namespace

@@ -572,8 +572,8 @@ Value Interpreter::DoMotion(const Expr& e) {
 
 }  // namespace
 
-RunResult Run(const Program& program, Robot& robot, const ParameterTable& parameters,
-              TraceSink* trace, const RunOptions& options) {
+RunResult RunProgram(const Program& program, Robot& robot, const ParameterTable& parameters,
+                     TraceSink* trace, const RunOptions& options) {
   Interpreter interpreter(program, robot, parameters, trace, options);
   return interpreter.Run();
 }

@@ -42,7 +42,7 @@ const char* ToString(RunResult::Status s);  // "finished", "raised", "fault"
 
 // `trace` may be null. Throws nothing for the program's own problems (they are RunResults);
 // InternalError only for a bug.
-RunResult Run(const Program& program, Robot& robot, const ParameterTable& parameters,
-              TraceSink* trace, const RunOptions& options = {});
+RunResult RunProgram(const Program& program, Robot& robot, const ParameterTable& parameters,
+                     TraceSink* trace, const RunOptions& options = {});
 
 }  // namespace lama::llama

@@ -25,5 +25,10 @@ add_dependencies(e2e_check_test lama)
 
 # LLAMA: checker, interpreter, kinematic robot, and the golden table of programs (issue #4).
 lama_test(llama_test LABEL llama
-  SOURCES llama/golden_test.cc
+  SOURCES llama/golden_test.cc llama/checker_test.cc llama/motion_test.cc
+          llama/interpreter_test.cc llama/kinematic_robot_test.cc
   DEPS lama_llama lama_kinematic_robot lama_model)
+lama_test(exec_cli_test LABEL llama LABELS e2e
+  SOURCES llama/exec_cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(exec_cli_test lama)

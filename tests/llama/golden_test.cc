@@ -164,7 +164,7 @@ std::vector<json> RunGolden(const std::string& name) {
   }
   for (const KinematicObstacle& o : setup.obstacles) robot->AddObstacle(o);
   JsonLinesTrace trace(scenario.robot);
-  const RunResult r = Run(*checked.program, *robot, params, &trace);
+  const RunResult r = RunProgram(*checked.program, *robot, params, &trace);
   json outcome = {{"outcome", ToString(r.status)}, {"motions", r.motions}};
   if (r.status == RunResult::Status::kFinished) {
     outcome["value"] = r.value.ToString();
