@@ -29,8 +29,8 @@ const Scenario& RodOnPin() {
 }
 
 std::unique_ptr<Program> Compile(const std::string& text) {
-  CheckResult r =
-      ReadAndCheck(text, "bench.llama", RodOnPin().robot, ParameterTable::FromRobot(RodOnPin().robot));
+  CheckResult r = ReadAndCheck(text, "bench.llama", RodOnPin().robot,
+                               ParameterTable::FromRobot(RodOnPin().robot));
   if (!r.ok()) throw std::runtime_error(r.errors[0].ToString());
   return std::move(r.program);
 }
@@ -80,11 +80,11 @@ void MotionLoop(benchmark::State& state, bool scene, bool traced) {
   for (auto _ : state) {
     state.PauseTiming();
     std::unique_ptr<KinematicRobot> robot =
-        scene ? MakeKinematicRobot(RodOnPin(), KinematicOptions{})
-              : std::make_unique<KinematicRobot>(
-                    RodOnPin().robot,
-                    MakeKinematicRobot(RodOnPin(), KinematicOptions{})->ReadAxes(),
-                    std::vector<KinematicObstacle>{}, KinematicOptions{});
+        scene
+            ? MakeKinematicRobot(RodOnPin(), KinematicOptions{})
+            : std::make_unique<KinematicRobot>(
+                  RodOnPin().robot, MakeKinematicRobot(RodOnPin(), KinematicOptions{})->ReadAxes(),
+                  std::vector<KinematicObstacle>{}, KinematicOptions{});
     JsonLinesTrace trace(RodOnPin().robot);
     state.ResumeTiming();
     const RunResult r = RunProgram(*program, *robot, params, traced ? &trace : nullptr);

@@ -865,7 +865,7 @@ Expr Compiler::CompileProg(const Node& n) {
 Expr Compiler::CompileGo(const Node& n, Ctx ctx) {
   const std::string& h = n[0].text;
   if (progs_.empty() || !ctx.stmt) {
-    Fail(n, h + " must be a statement of a PROG (or of a COND, IF or PROGN that is one)");
+    Fail(n, h + " must be a statement of a PROG (or of a COND, IF, PROGN or LET that is one)");
   }
   Expr e;
   e.form = &n;

@@ -15,6 +15,9 @@ bash scripts/build.sh asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan --output-on-failure -j"$jobs" -LE slow
 
+echo "== fuzz the LLAMA reader and checker briefly (clang, libFuzzer + ASan + UBSan)"
+bash scripts/fuzz.sh 30
+
 echo "== build (warnings are errors) and test"
 bash scripts/build.sh release
 ctest --test-dir build/release --output-on-failure -j"$jobs"
