@@ -13,6 +13,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
+#include "llama_runtime/axes.h"
 #include "llama_runtime/builtins.h"
 #include "llama_runtime/reff.h"
 
@@ -69,25 +70,6 @@ std::optional<ForceChannel> ChannelFromName(std::string_view n) {
 // Names a program may not bind or assign.
 bool IsConstantName(std::string_view n) {
   return n == "T" || n == "NIL" || n == "TABLE" || n == "ARM" || ReadingFromName(n).has_value();
-}
-
-bool IsTranslation(Axis a) { return a == Axis::kX || a == Axis::kY || a == Axis::kZ; }
-bool IsHandRotation(Axis a) { return a == Axis::kRX || a == Axis::kRY || a == Axis::kRZ; }
-bool IsViseRotation(Axis a) { return a == Axis::kVRX || a == Axis::kVRY || a == Axis::kVRZ; }
-// Local axis index (0 x, 1 y, 2 z) of a frame-relative axis.
-int LocalIndex(Axis a) {
-  switch (a) {
-    case Axis::kX:
-    case Axis::kRX:
-    case Axis::kVRX:
-      return 0;
-    case Axis::kY:
-    case Axis::kRY:
-    case Axis::kVRY:
-      return 1;
-    default:
-      return 2;
-  }
 }
 
 std::size_t EditDistance(std::string_view a, std::string_view b) {
@@ -1142,33 +1124,6 @@ ForceTest Compiler::CompileForce(const Node& n, std::vector<Expr>* args) {
        "expected a force test such as (XFORCE < \"detect-contact\"), or AND, OR, NOT of tests, "
        "got " +
            n.ToString());
-}
-
-// The force channel a local axis's own force-driven motion acts on (x, y, z; R for the hand's
-// rotation), or nothing.
-std::optional<ForceChannel> OwnChannel(Axis a) {
-  switch (a) {
-    case Axis::kX:
-      return ForceChannel::kX;
-    case Axis::kY:
-      return ForceChannel::kY;
-    case Axis::kZ:
-      return ForceChannel::kZ;
-    case Axis::kRX:
-    case Axis::kRY:
-    case Axis::kRZ:
-      return ForceChannel::kR;
-    default:
-      return std::nullopt;
-  }
-}
-
-void FlattenAnd(const ForceTest& t, std::vector<const ForceTest*>* out) {
-  if (t.kind == ForceCondition::Kind::kAnd) {
-    for (const ForceTest& c : t.children) FlattenAnd(c, out);
-  } else {
-    out->push_back(&t);
-  }
 }
 
 void Compiler::CheckWith(const Node& form, const MotionSpec& spec) {

@@ -73,6 +73,8 @@ class Interpreter {
   Value Eval(const Expr& e);
   Control Exec(const Expr& e);
   Value EvalProg(const Expr& e);
+  // Binds a LET's variables; true when it pushed a LOCAL-REF binding (the caller pops it).
+  bool BindLet(const Expr& e);
   Value CallFunction(const Expr& e);
   Value DoMotion(const Expr& e);
   Value ReadValue(const Expr& e);
@@ -260,21 +262,9 @@ Value Interpreter::Eval(const Expr& e) {
       }
       return Value::Nil();
     case Op::kLet: {
-      const std::size_t nb = e.slots.size();
-      std::vector<Value> values;
-      values.reserve(nb);
-      for (std::size_t i = 0; i < nb; ++i) values.push_back(Eval(e.args[i]));
-      bool binds_local_ref = false;
-      for (std::size_t i = 0; i < nb; ++i) {
-        if (e.slots[i] < 0) {
-          local_ref_.push_back(std::move(values[i]));
-          binds_local_ref = true;
-        } else {
-          stack_[base_ + static_cast<std::size_t>(e.slots[i])] = std::move(values[i]);
-        }
-      }
+      const bool binds_local_ref = BindLet(e);
       Value last;
-      for (std::size_t i = nb; i < e.args.size(); ++i) last = Eval(e.args[i]);
+      for (std::size_t i = e.slots.size(); i < e.args.size(); ++i) last = Eval(e.args[i]);
       if (binds_local_ref) local_ref_.pop_back();
       return last;
     }
@@ -330,20 +320,11 @@ Interpreter::Control Interpreter::Exec(const Expr& e) {
       return Control::kNormal;
     case Op::kLet: {
       Count(e);
-      const std::size_t nb = e.slots.size();
-      std::vector<Value> values;
-      for (std::size_t i = 0; i < nb; ++i) values.push_back(Eval(e.args[i]));
-      bool binds_local_ref = false;
-      for (std::size_t i = 0; i < nb; ++i) {
-        if (e.slots[i] < 0) {
-          local_ref_.push_back(std::move(values[i]));
-          binds_local_ref = true;
-        } else {
-          stack_[base_ + static_cast<std::size_t>(e.slots[i])] = std::move(values[i]);
-        }
-      }
+      const bool binds_local_ref = BindLet(e);
       Control c = Control::kNormal;
-      for (std::size_t i = nb; i < e.args.size() && c == Control::kNormal; ++i) c = Exec(e.args[i]);
+      for (std::size_t i = e.slots.size(); i < e.args.size() && c == Control::kNormal; ++i) {
+        c = Exec(e.args[i]);
+      }
       if (binds_local_ref) local_ref_.pop_back();
       return c;
     }
@@ -351,6 +332,23 @@ Interpreter::Control Interpreter::Exec(const Expr& e) {
       Eval(e);
       return Control::kNormal;
   }
+}
+
+bool Interpreter::BindLet(const Expr& e) {
+  const std::size_t nb = e.slots.size();
+  std::vector<Value> values;  // all computed before any is bound (a parallel LET)
+  values.reserve(nb);
+  for (std::size_t i = 0; i < nb; ++i) values.push_back(Eval(e.args[i]));
+  bool binds_local_ref = false;
+  for (std::size_t i = 0; i < nb; ++i) {
+    if (e.slots[i] < 0) {
+      local_ref_.push_back(std::move(values[i]));
+      binds_local_ref = true;
+    } else {
+      stack_[base_ + static_cast<std::size_t>(e.slots[i])] = std::move(values[i]);
+    }
+  }
+  return binds_local_ref;
 }
 
 Value Interpreter::EvalProg(const Expr& e) {

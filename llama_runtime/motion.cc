@@ -6,6 +6,7 @@
 #include <set>
 
 #include "engine/common/units.h"
+#include "llama_runtime/axes.h"
 
 namespace lama::llama {
 namespace {
@@ -15,23 +16,6 @@ constexpr ForceChannel kChannel[3] = {ForceChannel::kX, ForceChannel::kY, ForceC
 constexpr const char* kTName[3] = {"x", "y", "z"};
 
 std::size_t At(Axis a) { return static_cast<std::size_t>(a); }
-
-int LocalIndex(Axis a) {
-  switch (a) {
-    case Axis::kX:
-    case Axis::kRX:
-    case Axis::kVRX:
-      return 0;
-    case Axis::kY:
-    case Axis::kRY:
-    case Axis::kVRY:
-      return 1;
-    default:
-      return 2;
-  }
-}
-
-bool IsHandRotation(Axis a) { return a == Axis::kRX || a == Axis::kRY || a == Axis::kRZ; }
 
 // The T channel and sign of a local channel: F_local = sign * F_T[channel].
 std::pair<ForceChannel, int> MapChannel(ForceChannel local, const LocalFrame& f) {
@@ -82,20 +66,6 @@ ForceCondition Not(ForceCondition c) {
   n.kind = ForceCondition::Kind::kNot;
   n.children.push_back(std::move(c));
   return n;
-}
-
-void FlattenAnd(const ForceTest& t, std::vector<const ForceTest*>* out) {
-  if (t.kind == ForceCondition::Kind::kAnd) {
-    for (const ForceTest& c : t.children) FlattenAnd(c, out);
-  } else {
-    out->push_back(&t);
-  }
-}
-
-std::optional<ForceChannel> OwnChannel(Axis a) {
-  if (a == Axis::kX || a == Axis::kY || a == Axis::kZ) return kChannel[LocalIndex(a)];
-  if (IsHandRotation(a)) return ForceChannel::kR;
-  return std::nullopt;
 }
 
 std::string AxisValueText(Axis a, double v) {
