@@ -125,10 +125,10 @@ int RunExec(const ExecOptions& opt) {
     }
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << fmt::format("{}: {} after {} motion{} ({} statements) on the {} robot, seed {}\n",
+    std::cout << fmt::format("{}: {} after {} motion{} ({} statement{}) on the {} robot, seed {}\n",
                              opt.program, finished ? "finished" : "stopped", result.motions,
-                             result.motions == 1 ? "" : "s", result.statements, ToString(*kind),
-                             opt.seed);
+                             result.motions == 1 ? "" : "s", result.statements,
+                             result.statements == 1 ? "" : "s", ToString(*kind), opt.seed);
     if (goal) {
       std::cout << "goal " << (goal->met ? "met" : "not met") << ": " << goal->explanation << "\n";
     }
