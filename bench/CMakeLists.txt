@@ -5,3 +5,8 @@ add_executable(render_bench render_bench.cc)
 target_link_libraries(render_bench PRIVATE lama_render lama_model benchmark::benchmark)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(render_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# LLAMA interpreter: statements per second on the kinematic robot (issue #4).
+add_executable(llama_bench llama_bench.cc)
+target_link_libraries(llama_bench PRIVATE lama_llama lama_kinematic_robot lama_model
+                                          benchmark::benchmark)
+target_compile_definitions(llama_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

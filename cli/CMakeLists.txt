@@ -5,6 +5,8 @@ lama_library(lama_cli_lib
   DEPS lama_model nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11)
 target_sources(lama_cli_lib PRIVATE cmd_render.cc)
 target_link_libraries(lama_cli_lib PUBLIC lama_render)
+target_sources(lama_cli_lib PRIVATE cmd_exec.cc)
+target_link_libraries(lama_cli_lib PUBLIC lama_llama lama_goal lama_robot_factory)
 
 add_executable(lama main.cc)
 target_link_libraries(lama PRIVATE lama_cli_lib)

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   Runner run;
   RegisterCheck(app, &run);
   RegisterRender(app, &run);
+  RegisterExec(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
