@@ -47,32 +47,38 @@ double ForceReading::Get(ForceChannel c) const {
 }
 
 bool ForceCondition::Evaluate(const ForceReading& f, double equal_tolerance) const {
+  return Evaluate(f, equal_tolerance, equal_tolerance);
+}
+
+bool ForceCondition::Evaluate(const ForceReading& f, double force_tolerance,
+                              double torque_tolerance) const {
   switch (kind) {
     case Kind::kTest: {
       const double v = f.Get(channel);
+      const double tol = channel == ForceChannel::kR ? torque_tolerance : force_tolerance;
       switch (op) {
         case Op::kLess:
           return v < threshold;
         case Op::kGreater:
           return v > threshold;
         case Op::kEqual:
-          return std::abs(v - threshold) <= equal_tolerance;
+          return std::abs(v - threshold) <= tol;
       }
       return false;
     }
     case Kind::kAnd:
       for (const ForceCondition& c : children) {
-        if (!c.Evaluate(f, equal_tolerance)) return false;
+        if (!c.Evaluate(f, force_tolerance, torque_tolerance)) return false;
       }
       return true;
     case Kind::kOr:
       for (const ForceCondition& c : children) {
-        if (c.Evaluate(f, equal_tolerance)) return true;
+        if (c.Evaluate(f, force_tolerance, torque_tolerance)) return true;
       }
       return false;
     case Kind::kNot:
       LAMA_CHECK(children.size() == 1);
-      return !children[0].Evaluate(f, equal_tolerance);
+      return !children[0].Evaluate(f, force_tolerance, torque_tolerance);
   }
   return false;
 }

@@ -64,6 +64,8 @@ struct ForceCondition {
 
   // `equal_tolerance`: |f - threshold| within which `=` holds (N, or N m for r).
   bool Evaluate(const ForceReading& f, double equal_tolerance) const;
+  // The same with separate tolerances for the force channels (N) and the torque channel r (N m).
+  bool Evaluate(const ForceReading& f, double force_tolerance, double torque_tolerance) const;
   std::string ToString() const;
 };
 

@@ -22,3 +22,8 @@ lama_test(e2e_check_test LABEL e2e
   SOURCES e2e/check_test.cc
   DEPS lama_cli_runner lama_geometry nlohmann_json::nlohmann_json)
 add_dependencies(e2e_check_test lama)
+
+# The Bullet world and the simulated Little Robot (issue #3).
+lama_test(physics_test LABEL physics
+  SOURCES physics/part_pieces_test.cc
+  DEPS lama_physics lama_model)

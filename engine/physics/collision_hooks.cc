@@ -1,0 +1,65 @@
+#include "engine/physics/collision_hooks.h"
+
+#include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btCompoundCompoundCollisionAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+
+#include "engine/physics/shape_tag.h"
+
+namespace lama::physics {
+namespace {
+
+// True when one of `a`'s planes has all of `b` farther than `distance` outside it.
+bool SeparatedByPlaneOf(const ShapeTag& a, const btCollisionShape* b_shape, const ShapeTag& b,
+                        double distance) {
+  if (a.plane_normals.empty() || !b_shape->isConvex()) return false;
+  const btConvexShape* b_convex = static_cast<const btConvexShape*>(b_shape);
+  const btTransform X_WA = a.WorldTransform();
+  const btTransform X_WB = b.WorldTransform();
+  const btTransform X_AB = X_WA.inverseTimes(X_WB);
+  const btMatrix3x3 R_BA = X_AB.getBasis().transpose();
+  for (std::size_t i = 0; i < a.plane_normals.size(); ++i) {
+    const btVector3& n_A = a.plane_normals[i];
+    // The point of b deepest into the plane: b's support along -n.
+    const btVector3 s_B = b_convex->localGetSupportingVertex(R_BA * -n_A);
+    if (n_A.dot(X_AB * s_B) > a.plane_offsets[i] + distance) return true;
+  }
+  return false;
+}
+
+bool ChildPairFilter(const btCollisionShape* a, const btCollisionShape* b) {
+  return ShapesMayTouch(a, b);
+}
+
+// Friction per pair of materials (the scene's table), restitution zero: the parts are steel,
+// iron and aluminium moved slowly; nothing bounces in the thesis's world.
+bool OnContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
+                    const btCollisionObjectWrapper* w1, int, int) {
+  const ShapeTag* t0 = TagOf(w0->getCollisionShape());
+  const ShapeTag* t1 = TagOf(w1->getCollisionShape());
+  if (t0 != nullptr && t1 != nullptr && t0->friction != nullptr) {
+    cp.m_combinedFriction = t0->friction->Get(t0->material, t1->material);
+  }
+  cp.m_combinedRestitution = 0.0;
+  return true;
+}
+
+}  // namespace
+
+bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
+  const ShapeTag* ta = TagOf(a);
+  const ShapeTag* tb = TagOf(b);
+  if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return true;
+  if (ta->ignore_body == tb->body || tb->ignore_body == ta->body) return false;
+  const double d = ta->settings->cull_distance;
+  return !SeparatedByPlaneOf(*ta, b, *tb, d) && !SeparatedByPlaneOf(*tb, a, *ta, d);
+}
+
+void InstallCollisionHooks(double contact_breaking_threshold) {
+  gContactBreakingThreshold = contact_breaking_threshold;
+  gCompoundChildShapePairCallback = &ChildPairFilter;
+  gCompoundCompoundChildShapePairCallback = &ChildPairFilter;
+  gContactAddedCallback = &OnContactAdded;
+}
+
+}  // namespace lama::physics

@@ -1,0 +1,21 @@
+#pragma once
+// Internal to engine/physics (includes Bullet): Bullet's process-wide hooks, set by every world.
+//
+// Bullet offers these only as globals: the contact breaking threshold, the filters that decide
+// which child pairs of compound shapes reach the narrow phase, and the callback that sets a new
+// contact's friction. The hooks here are stateless: everything they need comes from the ShapeTag
+// in each shape's user pointer, so several worlds can exist at once, provided they use the same
+// contact threshold (every world sets it from WorldSettings; the robot uses the defaults).
+
+#include <btBulletDynamicsCommon.h>
+
+namespace lama::physics {
+
+// Sets gContactBreakingThreshold (Bullet units) and installs the culling and friction hooks.
+void InstallCollisionHooks(double contact_breaking_threshold);
+
+// Culling: false when a plane of one shape separates the other by more than the cull distance.
+// Exposed for tests.
+bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b);
+
+}  // namespace lama::physics

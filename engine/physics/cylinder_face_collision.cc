@@ -1,0 +1,177 @@
+#include "engine/physics/cylinder_face_collision.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
+#include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+
+#include "engine/physics/bullet_convert.h"
+#include "engine/physics/shape_tag.h"
+
+namespace lama::physics {
+namespace {
+
+btVector3 Bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+btVector3 PointVelocity(const btCollisionObject* object, const btVector3& p_W) {
+  const btRigidBody* body = btRigidBody::upcast(object);
+  if (body == nullptr) return btVector3(0, 0, 0);
+  return body->getVelocityInLocalPoint(p_W - body->getCenterOfMassPosition());
+}
+
+}  // namespace
+
+btCollisionAlgorithm* CylinderFaceAlgorithm::CreateFunc::CreateCollisionAlgorithm(
+    btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* body0,
+    const btCollisionObjectWrapper* body1) {
+  // Not from the dispatcher's pool, whose elements are sized for Bullet's own algorithms; the
+  // dispatcher frees memory that is not from its pool with btAlignedFree.
+  void* mem = btAlignedAlloc(sizeof(CylinderFaceAlgorithm), 16);
+  return new (mem) CylinderFaceAlgorithm(ci, body0, body1, pd_solver, !m_swapped);
+}
+
+CylinderFaceAlgorithm::CylinderFaceAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
+                                             const btCollisionObjectWrapper* body0,
+                                             const btCollisionObjectWrapper* body1,
+                                             btConvexPenetrationDepthSolver* pd_solver,
+                                             bool cylinder_is_body0)
+    : btActivatingCollisionAlgorithm(ci, body0, body1), cylinder_is_body0_(cylinder_is_body0) {
+  manifold_ =
+      m_dispatcher->getNewManifold(body0->getCollisionObject(), body1->getCollisionObject());
+  void* mem = btAlignedAlloc(sizeof(btConvexConvexAlgorithm), 16);
+  fallback_ = new (mem) btConvexConvexAlgorithm(manifold_, ci, body0, body1, pd_solver, 0, 3);
+}
+
+CylinderFaceAlgorithm::~CylinderFaceAlgorithm() {
+  fallback_->~btConvexConvexAlgorithm();
+  btAlignedFree(fallback_);
+  if (manifold_ != nullptr) m_dispatcher->releaseManifold(manifold_);
+}
+
+void CylinderFaceAlgorithm::processCollision(const btCollisionObjectWrapper* body0,
+                                             const btCollisionObjectWrapper* body1,
+                                             const btDispatcherInfo& info,
+                                             btManifoldResult* result) {
+  result->setPersistentManifold(manifold_);
+  const btCollisionObjectWrapper* cylinder = cylinder_is_body0_ ? body0 : body1;
+  const btCollisionObjectWrapper* piece = cylinder_is_body0_ ? body1 : body0;
+  const ShapeTag* tag = TagOf(piece->getCollisionShape());
+  if (!ExactContacts(cylinder, piece, result)) {
+    if (tag != nullptr && tag->settings != nullptr) ++tag->settings->gjk_pairs;
+    fallback_->processCollision(body0, body1, info, result);
+    result->refreshContactPoints();
+  }
+}
+
+bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylinder_wrap,
+                                          const btCollisionObjectWrapper* piece_wrap,
+                                          btManifoldResult* result) {
+  const ShapeTag* tag = TagOf(piece_wrap->getCollisionShape());
+  if (tag == nullptr || tag->piece == nullptr || tag->settings == nullptr) return false;
+  const CollisionSettings& cs = *tag->settings;
+  const CollisionPiece& piece = *tag->piece;
+  if (!cs.exact_enabled || piece.hole_faces.empty()) return false;
+
+  const btCylinderShape* cyl =
+      static_cast<const btCylinderShape*>(cylinder_wrap->getCollisionShape());
+  const int up = cyl->getUpAxis();
+  const double h = cyl->getHalfExtentsWithMargin()[up];
+  const double r = cyl->getRadius();
+  const btTransform& X_WC =
+      piece_wrap->getWorldTransform();  // the piece's frame is its component's
+  const btTransform X_CY = X_WC.inverseTimes(cylinder_wrap->getWorldTransform());
+  const btVector3 c = X_CY.getOrigin();
+  const btVector3 a = X_CY.getBasis().getColumn(up);
+  const double max_sin = std::sin(cs.exact_max_tilt);
+  const double min_length = 4.0 * cs.exact_threshold;
+
+  struct Point {
+    btVector3 p_C;  // on the pin
+    btVector3 u_C;  // from the hole into the material
+    double gap;
+  };
+  Point points[8];
+  int count = 0;
+  bool any_face = false;
+  for (int fi : piece.hole_faces) {
+    const PieceFace& face = piece.faces[static_cast<std::size_t>(fi)];
+    const btVector3 n_out = Bt(face.normal_C);  // out of the piece: into the hole
+    const btVector3 u = -n_out;
+    const double w = -face.offset * kUnitsPerInch;  // u . x on the face
+    const double ua = u.dot(a);
+    if (std::abs(ua) > max_sin) continue;  // not a face along this pin (a blind hole's bottom)
+    any_face = true;
+    const btVector3 e = (u - a * ua).normalized();
+    const btVector3 base = c + e * r;  // the generator nearest the face: L(t) = base + t a
+    // Clip the generator to the face's polygon (its prism along the normal).
+    double t0 = -h;
+    double t1 = h;
+    const std::size_t m = face.polygon_C.size();
+    btVector3 g(0, 0, 0);
+    for (const Eigen::Vector3d& v : face.polygon_C) g += Bt(v) * kUnitsPerInch;
+    g /= static_cast<double>(m);
+    for (std::size_t i = 0; i < m && t0 <= t1; ++i) {
+      const btVector3 vi = Bt(face.polygon_C[i]) * kUnitsPerInch;
+      const btVector3 vj = Bt(face.polygon_C[(i + 1) % m]) * kUnitsPerInch;
+      btVector3 inward = n_out.cross(vj - vi);
+      if (inward.dot(g - vi) < 0) inward = -inward;
+      const double k = inward.dot(a);
+      const double b = inward.dot(base - vi);
+      if (std::abs(k) < 1e-15) {
+        if (b < 0) t1 = t0 - 1;  // parallel to this edge and outside it
+        continue;
+      }
+      const double t = -b / k;
+      if (k > 0) {
+        t0 = std::max(t0, t);
+      } else {
+        t1 = std::min(t1, t);
+      }
+    }
+    if (t1 - t0 < min_length) return false;  // the pin is at the face's edge: the rim, or entering
+    auto gap_at = [&](double t) { return w - u.dot(base + a * t); };
+    for (double t : {t0, t1}) {
+      // The pin's axis must be well inside the hole, not beside the piece.
+      if (w - u.dot(c + a * t) < 0.5 * r) return false;
+    }
+    // Where the generator leaves the face's polygon at an edge (the hole's mouth), the pin must not
+    // reach past the face there: otherwise its tip is on the rim, a case for GJK.
+    if (t0 > -h && gap_at(t0) < -cs.exact_edge_tolerance) return false;
+    if (t1 < h && gap_at(t1) < -cs.exact_edge_tolerance) return false;
+    for (double t : {t0, t1}) {
+      if (count < 8) points[count++] = Point{base + a * t, u, gap_at(t)};
+    }
+  }
+  if (!any_face) return false;
+  ++cs.exact_pairs;
+
+  const btCollisionObject* cyl_object = cylinder_wrap->getCollisionObject();
+  const btCollisionObject* piece_object = piece_wrap->getCollisionObject();
+  double keep = 3.0 * cs.exact_threshold;
+  for (int i = 0; i < count; ++i) {
+    const Point& pt = points[i];
+    const btVector3 p_W = X_WC * pt.p_C;
+    const btVector3 u_W = X_WC.getBasis() * pt.u_C;
+    const double approach =
+        (PointVelocity(cyl_object, p_W) - PointVelocity(piece_object, p_W)).dot(u_W);
+    const double threshold = cs.exact_threshold + 2.0 * std::max(0.0, approach) * cs.time_step;
+    keep = std::max(keep, 3.0 * threshold);
+    if (pt.gap >= threshold) continue;
+    if (cylinder_is_body0_) {
+      // B is the piece: its normal points at the pin, the point is on the face.
+      result->addContactPoint(-u_W, p_W + u_W * pt.gap, pt.gap);
+    } else {
+      result->addContactPoint(u_W, p_W, pt.gap);
+    }
+  }
+  result->refreshContactPoints();
+  for (int i = manifold_->getNumContacts() - 1; i >= 0; --i) {
+    if (manifold_->getContactPoint(i).getDistance() > keep) manifold_->removeContactPoint(i);
+  }
+  return true;
+}
+
+}  // namespace lama::physics

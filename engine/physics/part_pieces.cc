@@ -1,0 +1,400 @@
+#include "engine/physics/part_pieces.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/common/error.h"
+#include "engine/common/units.h"
+#include "engine/physics/convex_polyhedron.h"
+
+namespace lama::physics {
+namespace {
+
+// A convex polyhedron given by its faces (planes and polygons), with the tag of each face.
+struct TaggedFace {
+  Eigen::Vector3d normal;
+  double offset = 0.0;
+  std::vector<Eigen::Vector3d> polygon;
+  int tag = -1;
+};
+
+// The faces of a primitive's polyhedral model in a frame F, given X_FC: the cuboid's six faces or
+// the n-gon prism's sides (circumscribed about the true radius) and two ends. `tag_of` maps a
+// feature and face index to a tag.
+template <typename TagOf>
+std::vector<TaggedFace> PrimitiveFaces(const Primitive& prim, int sides, const RigidTransform& X_FC,
+                                       TagOf tag_of) {
+  std::vector<TaggedFace> faces;
+  auto add = [&](const Eigen::Vector3d& n_C, std::vector<Eigen::Vector3d> poly_C, FeatureKind kind,
+                 int index) {
+    TaggedFace f;
+    f.normal = X_FC.RotateVector(n_C);
+    for (const Eigen::Vector3d& p : poly_C) f.polygon.push_back(X_FC * p);
+    f.offset = f.normal.dot(f.polygon[0]);
+    f.tag = tag_of(kind, index);
+    faces.push_back(std::move(f));
+  };
+  if (!prim.is_cylindrical()) {
+    const Eigen::Vector3d h = prim.size / 2;
+    const struct {
+      int axis;
+      double sign;
+      FeatureKind kind;
+    } spec[6] = {{0, 1, FeatureKind::kFront}, {0, -1, FeatureKind::kBack},
+                 {1, 1, FeatureKind::kLeft},  {1, -1, FeatureKind::kRight},
+                 {2, 1, FeatureKind::kTop},   {2, -1, FeatureKind::kBottom}};
+    for (int i = 0; i < 6; ++i) {
+      const int a = spec[i].axis;
+      const int b = (a + 1) % 3;
+      const int c = (a + 2) % 3;
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[a] = spec[i].sign;
+      std::vector<Eigen::Vector3d> poly;
+      const double sb[4] = {-1, 1, 1, -1};
+      const double sc[4] = {-1, -1, 1, 1};
+      for (int k = 0; k < 4; ++k) {
+        Eigen::Vector3d p;
+        p[a] = spec[i].sign * h[a];
+        p[b] = sb[k] * h[b];
+        p[c] = sc[k] * h[c] * spec[i].sign;
+        poly.push_back(p);
+      }
+      add(n, poly, spec[i].kind, i);
+    }
+    return faces;
+  }
+  const int n = sides;
+  const double rc = prim.radius / std::cos(kPi / n);  // corner radius
+  const double hl = prim.length / 2;
+  auto corner = [&](int k, double z) {
+    const double a = 2 * kPi * k / n + kPi / n;
+    return Eigen::Vector3d(rc * std::cos(a), rc * std::sin(a), z);
+  };
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    add(Eigen::Vector3d(std::cos(a), std::sin(a), 0),
+        {corner(k - 1, -hl), corner(k, -hl), corner(k, hl), corner(k - 1, hl)}, FeatureKind::kSide,
+        k);
+  }
+  std::vector<Eigen::Vector3d> top;
+  std::vector<Eigen::Vector3d> bottom;
+  for (int k = 0; k < n; ++k) {
+    top.push_back(corner(k, hl));
+    bottom.push_back(corner(n - 1 - k, -hl));
+  }
+  add(Eigen::Vector3d::UnitZ(), top, FeatureKind::kTop, n);
+  add(-Eigen::Vector3d::UnitZ(), bottom, FeatureKind::kBottom, n + 1);
+  return faces;
+}
+
+int SidesOf(const DecompositionOptions& options, const Part& part, int component) {
+  const std::size_t i = static_cast<std::size_t>(component);
+  if (i < options.sides.size() && options.sides[i] > 0) return options.sides[i];
+  return part.component(component).primitive.sides;
+}
+
+// True when no point of `piece` is strictly inside every face of the hole.
+bool Disjoint(const ConvexPolyhedron& piece, const std::vector<TaggedFace>& hole) {
+  const std::vector<Eigen::Vector3d> pv = piece.Vertices();
+  for (const TaggedFace& f : hole) {
+    bool all_out = true;
+    for (const Eigen::Vector3d& p : pv) {
+      if (f.normal.dot(p) < f.offset - 1e-11) {
+        all_out = false;
+        break;
+      }
+    }
+    if (all_out) return true;
+  }
+  std::vector<Eigen::Vector3d> hv;
+  for (const TaggedFace& f : hole) hv.insert(hv.end(), f.polygon.begin(), f.polygon.end());
+  for (const PolyFace& f : piece.faces()) {
+    bool all_out = true;
+    for (const Eigen::Vector3d& p : hv) {
+      if (f.normal.dot(p) < f.offset - 1e-11) {
+        all_out = false;
+        break;
+      }
+    }
+    if (all_out) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+int SidesForCornerGap(double radius, double max_corner_gap, int min_sides) {
+  int n = std::max(4, ((std::max(min_sides, 4) + 3) / 4) * 4);
+  while (n < 512 && radius * (1.0 / std::cos(kPi / n) - 1.0) > max_corner_gap) n += 4;
+  return n;
+}
+
+double TightestClearance(const SceneModel& scene, double hole_radius) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Part& part : scene.parts) {
+    for (const Component& c : part.components) {
+      if (c.primitive.type != PrimitiveType::kCylinder) continue;
+      if (c.primitive.radius < hole_radius) best = std::min(best, hole_radius - c.primitive.radius);
+    }
+  }
+  return best;
+}
+
+std::vector<int> ChooseSides(const SceneModel& scene, const Part& part, double clearance_fraction,
+                             double outer_corner_gap) {
+  std::vector<int> sides(part.components.size(), 0);
+  for (std::size_t i = 0; i < part.components.size(); ++i) {
+    const Primitive& prim = part.components[i].primitive;
+    if (prim.type != PrimitiveType::kCylinderHole) continue;
+    const double clearance = TightestClearance(scene, prim.radius);
+    const double gap = std::isfinite(clearance) ? clearance_fraction * clearance : outer_corner_gap;
+    sides[i] = SidesForCornerGap(prim.radius, gap, prim.sides);
+  }
+  for (std::size_t i = 0; i < part.components.size(); ++i) {
+    const Component& host = part.components[i];
+    if (host.primitive.type != PrimitiveType::kCylinder) continue;
+    int n = SidesForCornerGap(host.primitive.radius, outer_corner_gap, host.primitive.sides);
+    for (std::size_t j = 0; j < part.components.size(); ++j) {
+      const Component& hole = part.components[j];
+      if (hole.parent != static_cast<int>(i) || hole.primitive.type != PrimitiveType::kCylinderHole)
+        continue;
+      const RigidTransform X_CH = host.X_PC.inverse() * hole.X_PC;
+      const bool coaxial = X_CH.rotation().col(2).z() > 1 - 1e-12 &&
+                           X_CH.rotation().col(0).x() > 1 - 1e-12 &&
+                           X_CH.translation().head<2>().norm() < 1e-12;
+      if (coaxial) n = std::max(n, sides[j]);
+    }
+    sides[i] = n;
+  }
+  return sides;
+}
+
+std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionOptions& options) {
+  std::vector<CollisionPiece> out;
+  std::vector<FaceOrigin> origins;  // indexed by tag
+  auto new_tag = [&](FaceOrigin o) {
+    origins.push_back(o);
+    return static_cast<int>(origins.size()) - 1;
+  };
+  const int internal_tag = new_tag(FaceOrigin{});
+
+  for (std::size_t si = 0; si < part.components.size(); ++si) {
+    const Component& host = part.components[si];
+    if (host.primitive.is_hole()) continue;
+    const int host_index = static_cast<int>(si);
+    std::vector<int> holes;
+    for (std::size_t hi = 0; hi < part.components.size(); ++hi) {
+      if (part.components[hi].primitive.is_hole() && part.components[hi].parent == host_index)
+        holes.push_back(static_cast<int>(hi));
+    }
+    if (holes.empty()) {
+      CollisionPiece piece;
+      piece.component = host_index;
+      piece.X_PC = host.X_PC;
+      piece.volume_in3 = host.primitive.Volume();
+      if (host.primitive.is_cylindrical()) {
+        piece.shape = PieceShape::kCylinder;
+        piece.radius = host.primitive.radius;
+        piece.half_length = host.primitive.length / 2;
+      } else {
+        piece.shape = PieceShape::kBox;
+        piece.half_extents = host.primitive.size / 2;
+      }
+      out.push_back(std::move(piece));
+      continue;
+    }
+
+    // The host's polyhedral model, clipped from a larger box so that every face gets its tag.
+    const std::vector<TaggedFace> host_faces =
+        PrimitiveFaces(host.primitive, SidesOf(options, part, host_index),
+                       RigidTransform::Identity(), [&](FeatureKind kind, int) {
+                         return new_tag(FaceOrigin{FaceOrigin::Kind::kHost, host_index, kind, -1});
+                       });
+    const Eigen::Vector3d reach =
+        Eigen::Vector3d::Constant(2 * host.primitive.HalfExtents().maxCoeff() + 1.0);
+    ConvexPolyhedron hull = ConvexPolyhedron::Box(-reach, reach, internal_tag);
+    for (const TaggedFace& f : host_faces) hull = hull.Clipped(f.normal, f.offset, f.tag);
+    std::vector<ConvexPolyhedron> pieces = {hull};
+
+    // Largest holes first: later, smaller holes then split fewer pieces.
+    std::stable_sort(holes.begin(), holes.end(), [&](int a, int b) {
+      return part.component(a).primitive.Volume() > part.component(b).primitive.Volume();
+    });
+    for (int h : holes) {
+      const Component& hole = part.component(h);
+      const RigidTransform X_CsH = host.X_PC.inverse() * hole.X_PC;
+      const std::vector<TaggedFace> hole_faces = PrimitiveFaces(
+          hole.primitive, SidesOf(options, part, h), X_CsH, [&](FeatureKind kind, int i) {
+            return new_tag(FaceOrigin{FaceOrigin::Kind::kHole, h, kind, i});
+          });
+      const Eigen::Vector3d c = X_CsH.translation();  // inside the hole
+      // The space outside the hole is split into cells, one per face of the hole's polyhedron, and
+      // a piece outside face f is cut to f's cell. A cylinder-hole's cells are the sectors of the
+      // slab between its ends (bounded by the planes through the axis and the polygon's corners)
+      // and the two half-spaces beyond its ends: the region beyond a blind hole's bottom stays one
+      // piece. A cuboid-hole's cells are the cones from its centre through each face.
+      std::vector<std::vector<HalfSpace>> cells(hole_faces.size());
+      if (hole.primitive.is_cylindrical()) {
+        const int n = static_cast<int>(hole_faces.size()) - 2;
+        const Eigen::Vector3d axis = X_CsH.rotation().col(2);
+        const double half = hole.primitive.length / 2;
+        for (int k = 0; k < n; ++k) {
+          std::vector<HalfSpace>& cell = cells[static_cast<std::size_t>(k)];
+          cell.push_back({axis, axis.dot(c) + half, -1});
+          cell.push_back({-axis, -axis.dot(c) + half, -1});
+          for (double side : {1.0, -1.0}) {
+            // The boundary at angle theta_k +- pi/n, its normal pointing out of sector k.
+            const double phi = 2 * kPi * k / n + side * kPi / n;
+            const Eigen::Vector3d t_H = side * Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0);
+            const Eigen::Vector3d t = X_CsH.rotation() * t_H;
+            cell.push_back({t, t.dot(c), -1});
+          }
+        }
+      } else {
+        for (std::size_t fi = 0; fi < hole_faces.size(); ++fi) {
+          const TaggedFace& f = hole_faces[fi];
+          Eigen::Vector3d g = Eigen::Vector3d::Zero();
+          for (const Eigen::Vector3d& v : f.polygon) g += v;
+          g /= static_cast<double>(f.polygon.size());
+          for (std::size_t e = 0; e < f.polygon.size(); ++e) {
+            const Eigen::Vector3d& a = f.polygon[e];
+            const Eigen::Vector3d& b = f.polygon[(e + 1) % f.polygon.size()];
+            Eigen::Vector3d m = (a - c).cross(b - c);
+            if (m.norm() < 1e-14) continue;
+            m.normalize();
+            if (m.dot(g - c) > 0) m = -m;
+            cells[fi].push_back({m, m.dot(c), -1});
+          }
+        }
+      }
+      // A box around the hole, a little larger than it: most of a large piece lies outside it and
+      // stays whole; only what is inside is cut into the hole's cones.
+      Eigen::Vector3d box_lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+      Eigen::Vector3d box_hi = -box_lo;
+      for (const TaggedFace& f : hole_faces) {
+        for (const Eigen::Vector3d& v : f.polygon) {
+          box_lo = box_lo.cwiseMin(v);
+          box_hi = box_hi.cwiseMax(v);
+        }
+      }
+      const double grow = hole.primitive.is_cylindrical() ? 0.5 * hole.primitive.radius
+                                                          : 0.25 * hole.primitive.size.minCoeff();
+      box_lo -= Eigen::Vector3d::Constant(grow);
+      box_hi += Eigen::Vector3d::Constant(grow);
+      std::vector<ConvexPolyhedron> next;
+      for (const ConvexPolyhedron& whole : pieces) {
+        if (Disjoint(whole, hole_faces)) {
+          next.push_back(whole);
+          continue;
+        }
+        ConvexPolyhedron p = whole;
+        {
+          ConvexPolyhedron inside = whole;
+          for (int a = 0; a < 3; ++a) {
+            Eigen::Vector3d n = Eigen::Vector3d::Zero();
+            n[a] = 1;
+            inside =
+                inside.Clipped(n, box_hi[a], internal_tag).Clipped(-n, -box_lo[a], internal_tag);
+          }
+          if (inside.Volume() < 0.5 * whole.Volume()) {
+            // Keep the parts outside the box whole: outside face i, inside faces 0..i-1.
+            ConvexPolyhedron rest = whole;
+            for (int a = 0; a < 3; ++a) {
+              for (int s = 0; s < 2; ++s) {
+                Eigen::Vector3d n = Eigen::Vector3d::Zero();
+                n[a] = s == 0 ? 1 : -1;
+                const double d = s == 0 ? box_hi[a] : -box_lo[a];
+                ConvexPolyhedron outside = rest.Clipped(-n, -d, internal_tag);
+                if (!outside.empty() && outside.Volume() > options.min_piece_volume_in3)
+                  next.push_back(std::move(outside));
+                rest = rest.Clipped(n, d, internal_tag);
+              }
+            }
+            p = rest;
+            if (p.empty()) continue;
+          }
+        }
+        for (std::size_t fi = 0; fi < hole_faces.size(); ++fi) {
+          const TaggedFace& f = hole_faces[fi];
+          ConvexPolyhedron q = p.Clipped(-f.normal, -f.offset, f.tag);  // outside face f ...
+          for (const HalfSpace& wall : cells[fi]) {                     // ... within its cell
+            if (q.empty()) break;
+            q = q.Clipped(wall.normal, wall.offset, internal_tag);
+          }
+          if (!q.empty() && q.Volume() > options.min_piece_volume_in3) next.push_back(std::move(q));
+        }
+      }
+      pieces = std::move(next);
+    }
+
+    for (const ConvexPolyhedron& p : pieces) {
+      CollisionPiece piece;
+      piece.component = host_index;
+      piece.shape = PieceShape::kConvexHull;
+      piece.X_PC = host.X_PC;
+      piece.vertices_C = p.Vertices();
+      piece.volume_in3 = p.Volume();
+      for (const PolyFace& f : p.faces()) {
+        PieceFace pf;
+        pf.normal_C = f.normal;
+        pf.offset = f.offset;
+        pf.polygon_C = f.loop;
+        LAMA_CHECK(f.tag >= 0 && f.tag < static_cast<int>(origins.size()));
+        pf.origin = origins[static_cast<std::size_t>(f.tag)];
+        if (pf.origin.kind == FaceOrigin::Kind::kHole)
+          piece.hole_faces.push_back(static_cast<int>(piece.faces.size()));
+        piece.faces.push_back(std::move(pf));
+      }
+      out.push_back(std::move(piece));
+    }
+  }
+  return out;
+}
+
+PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
+                           const Eigen::Vector3d& p_C) {
+  PieceFeature result{piece.component, FeatureKind::kCenter};
+  const Primitive& prim = part.component(piece.component).primitive;
+  if (piece.shape == PieceShape::kCylinder) {
+    const double side = prim.radius - p_C.head<2>().norm();
+    const double top = prim.length / 2 - p_C.z();
+    const double bottom = prim.length / 2 + p_C.z();
+    result.feature = side <= std::min(top, bottom)
+                         ? FeatureKind::kSide
+                         : (top <= bottom ? FeatureKind::kTop : FeatureKind::kBottom);
+    return result;
+  }
+  if (piece.shape == PieceShape::kBox) {
+    const Eigen::Vector3d h = prim.size / 2;
+    int axis = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const double d = h[a] - std::abs(p_C[a]);
+      if (d < best) {
+        best = d;
+        axis = a;
+      }
+    }
+    const bool pos = p_C[axis] >= 0;
+    const FeatureKind kinds[3][2] = {{FeatureKind::kBack, FeatureKind::kFront},
+                                     {FeatureKind::kRight, FeatureKind::kLeft},
+                                     {FeatureKind::kBottom, FeatureKind::kTop}};
+    result.feature = kinds[axis][pos ? 1 : 0];
+    return result;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (const PieceFace& f : piece.faces) {
+    if (f.origin.kind == FaceOrigin::Kind::kInternal) continue;
+    const double d = std::abs(f.offset - f.normal_C.dot(p_C));
+    if (d < best) {
+      best = d;
+      result.component = f.origin.component;
+      result.feature = f.origin.feature;
+    }
+  }
+  return result;
+}
+
+}  // namespace lama::physics

@@ -1,0 +1,661 @@
+#include "engine/physics/physics_world.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/common/error.h"
+#include "engine/physics/bullet_convert.h"
+#include "engine/physics/collision_hooks.h"
+#include "engine/physics/convex_polyhedron.h"
+#include "engine/physics/cylinder_face_collision.h"
+#include "engine/physics/grip_constraint.h"
+#include "engine/physics/shape_tag.h"
+
+namespace lama::physics {
+namespace {
+
+constexpr double kInch = kUnitsPerInch;
+
+struct Body {
+  std::string name;
+  int part = -1;
+  BodyKind kind = BodyKind::kStatic;
+  std::unique_ptr<btCompoundShape> compound;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;  // one per compound child
+  std::vector<std::unique_ptr<ShapeTag>> tags;            // one per compound child
+  std::vector<CollisionPiece> pieces;                     // parts: one per child
+  std::vector<BoxSpec> boxes;                             // box bodies: one per child
+  std::unique_ptr<btRigidBody> rb;
+  btTransform X_RB = btTransform::getIdentity();  // centre-of-mass frame B in R (Bullet units)
+  double radius = 0.0;                            // bounding sphere about B (Bullet units)
+  double mass = 0.0;                              // true mass (kg)
+  btVector3 inertia{0, 0, 0};                     // true principal inertia (kg mm^2)
+  double inertia_scale = 1.0;
+  bool gravity = true;
+};
+
+struct Joint {
+  std::unique_ptr<GripConstraint> grip;
+  BodyId holder = -1;
+  BodyId held = -1;
+};
+
+// A principal frame for a part's inertia (kg in^2 in P): rotation whose columns are the principal
+// axes (identity when the tensor is already diagonal) and the principal moments.
+void PrincipalAxes(const Eigen::Matrix3d& I, Eigen::Matrix3d* R, Eigen::Vector3d* moments) {
+  const double diag = I.diagonal().cwiseAbs().maxCoeff();
+  const double off = std::max({std::abs(I(0, 1)), std::abs(I(0, 2)), std::abs(I(1, 2))});
+  if (off <= 1e-9 * diag) {
+    *R = Eigen::Matrix3d::Identity();
+    *moments = I.diagonal();
+    return;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  *R = es.eigenvectors();
+  if (R->determinant() < 0) R->col(2) *= -1;
+  *moments = es.eigenvalues();
+}
+
+// The feature of a box's face nearest a point of the box frame.
+FeatureKind NearestBoxFace(const Eigen::Vector3d& half, const Eigen::Vector3d& p) {
+  int axis = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double d = half[a] - std::abs(p[a]);
+    if (d < best) {
+      best = d;
+      axis = a;
+    }
+  }
+  const bool pos = p[axis] >= 0;
+  switch (axis) {
+    case 0:
+      return pos ? FeatureKind::kFront : FeatureKind::kBack;
+    case 1:
+      return pos ? FeatureKind::kLeft : FeatureKind::kRight;
+    default:
+      return pos ? FeatureKind::kTop : FeatureKind::kBottom;
+  }
+}
+
+}  // namespace
+
+struct PhysicsWorld::Impl {
+  Impl(const SceneModel& s, const WorldSettings& ws, double mu_scale)
+      : scene(s),
+        settings(ws),
+        config(PoolSizes()),
+        dispatcher(&config),
+        world(&dispatcher, &broadphase, &solver, &config),
+        cylinder_hull(&pd_solver, false),
+        hull_cylinder(&pd_solver, true) {
+    cs.cull_distance = ws.contact_threshold_in * kInch;
+    cs.exact_threshold = ws.exact_contact_threshold_in * kInch;
+    cs.exact_enabled = ws.exact_pin_in_hole;
+    cs.exact_edge_tolerance = ws.margin_in * kInch;
+    cs.time_step = ws.time_step_s;
+    InstallCollisionHooks(ws.contact_threshold_in * kInch);
+    // Absolute contact threshold: Bullet's default scales it with each shape's size, which for a
+    // rod 1.2 in long would be 30 times the clearance.
+    dispatcher.setDispatcherFlags(0);
+    dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                           &cylinder_hull);
+    dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE,
+                                           &hull_cylinder);
+    world.setGravity(btVector3(0, 0, -ws.gravity_in_s2 * kInch));
+    world.getDispatchInfo().m_deterministicOverlappingPairs = true;
+    btContactSolverInfo& si = world.getSolverInfo();
+    si.m_numIterations = ws.solver_iterations;
+    si.m_splitImpulse = 1;
+    si.m_splitImpulsePenetrationThreshold = 0.0;  // always correct penetration without energy
+    si.m_erp2 = ws.contact_erp;
+    si.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS;
+    for (const Material& m : scene.materials) MaterialIndex(m.name);
+    friction_scale = mu_scale;
+    RebuildFriction();
+  }
+
+  // Bullet's default pools (4096 manifolds and algorithms) are touched whole when a world is made;
+  // the workcell needs far fewer, and Bullet allocates beyond the pools when it must.
+  static btDefaultCollisionConstructionInfo PoolSizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 512;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 1024;
+    return info;
+  }
+
+  ~Impl() {
+    for (Joint& j : joints) {
+      if (j.grip) world.removeConstraint(j.grip.get());
+    }
+    for (auto& b : bodies) world.removeRigidBody(b->rb.get());
+  }
+
+  int MaterialIndex(const std::string& name) {
+    if (name.empty()) return -1;
+    for (std::size_t i = 0; i < friction.materials.size(); ++i) {
+      if (friction.materials[i] == name) return static_cast<int>(i);
+    }
+    friction.materials.push_back(name);
+    RebuildFriction();
+    return static_cast<int>(friction.materials.size()) - 1;
+  }
+
+  void RebuildFriction() {
+    const std::size_t n = friction.materials.size();
+    friction.mu.assign(n * n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < n; ++j) {
+        friction.mu[i * n + j] =
+            friction_scale * scene.Friction(friction.materials[i], friction.materials[j]);
+      }
+    }
+  }
+
+  Body& body(BodyId id) {
+    LAMA_CHECK(id >= 0 && id < static_cast<int>(bodies.size()));
+    return *bodies[static_cast<std::size_t>(id)];
+  }
+  const Body& body(BodyId id) const {
+    LAMA_CHECK(id >= 0 && id < static_cast<int>(bodies.size()));
+    return *bodies[static_cast<std::size_t>(id)];
+  }
+
+  // Tags a child shape and adds it to the body's compound.
+  void AddChild(Body& b, std::unique_ptr<btCollisionShape> shape, const btTransform& X_BS,
+                int component, int material, const CollisionPiece* piece,
+                std::vector<btVector3> normals, std::vector<double> offsets) {
+    auto tag = std::make_unique<ShapeTag>();
+    tag->X_BS = X_BS;
+    tag->body = static_cast<int>(bodies.size()) - 1;
+    tag->child = b.compound->getNumChildShapes();
+    tag->component = component;
+    tag->material = material;
+    tag->piece = piece;
+    tag->plane_normals = std::move(normals);
+    tag->plane_offsets = std::move(offsets);
+    tag->friction = &friction;
+    tag->settings = &cs;
+    shape->setUserPointer(tag.get());
+    shape->setUserIndex(tag->child);
+    b.compound->addChildShape(X_BS, shape.get());
+    b.shapes.push_back(std::move(shape));
+    b.tags.push_back(std::move(tag));
+  }
+
+  std::unique_ptr<btBoxShape> MakeBox(const Eigen::Vector3d& half_in, std::vector<btVector3>* n,
+                                      std::vector<double>* d) {
+    auto box = std::make_unique<btBoxShape>(ToBtPoint(half_in));
+    box->setMargin(settings.margin_in * kInch);  // inside the box: its size is kept
+    for (int a = 0; a < 3; ++a) {
+      for (double s : {1.0, -1.0}) {
+        btVector3 v(0, 0, 0);
+        v[a] = s;
+        n->push_back(v);
+        d->push_back(half_in[a] * kInch);
+      }
+    }
+    return box;
+  }
+
+  // Creates the rigid body for a body whose compound is complete.
+  void Finish(Body& b, const btTransform& X_TB, double mass, const btVector3& inertia) {
+    btVector3 center;
+    btScalar radius = 0;
+    b.compound->getBoundingSphere(center, radius);
+    b.radius = center.length() + radius;
+    const double m = b.kind == BodyKind::kDynamic ? mass : 0.0;
+    btRigidBody::btRigidBodyConstructionInfo info(m, nullptr, b.compound.get(),
+                                                  m > 0 ? inertia : btVector3(0, 0, 0));
+    info.m_startWorldTransform = X_TB;
+    info.m_friction = 0.3;  // replaced per contact by the material table
+    info.m_restitution = 0.0;
+    b.rb = std::make_unique<btRigidBody>(info);
+    b.rb->setUserIndex(static_cast<int>(bodies.size()) - 1);
+    int flags = b.rb->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK;
+    if (b.kind == BodyKind::kKinematic) flags |= btCollisionObject::CF_KINEMATIC_OBJECT;
+    if (b.kind == BodyKind::kStatic) flags |= btCollisionObject::CF_STATIC_OBJECT;
+    b.rb->setCollisionFlags(flags);
+    b.rb->setFlags(b.rb->getFlags() | BT_DISABLE_WORLD_GRAVITY);
+    b.rb->setActivationState(DISABLE_DEACTIVATION);
+    b.mass = mass;
+    b.inertia = inertia;
+    for (auto& t : b.tags) t->object = b.rb.get();
+    world.addRigidBody(b.rb.get());
+    ApplyGravity(b);
+  }
+
+  void ApplyGravity(Body& b) {
+    const double g = settings.gravity_in_s2 * kInch;
+    // The weight stays the true weight whatever the inertia scale.
+    b.rb->setGravity(b.gravity && b.kind == BodyKind::kDynamic
+                         ? btVector3(0, 0, -g / b.inertia_scale)
+                         : btVector3(0, 0, 0));
+  }
+
+  void ApplyMass(Body& b) {
+    if (b.kind == BodyKind::kDynamic) {
+      b.rb->setMassProps(b.mass * b.inertia_scale, b.inertia * b.inertia_scale);
+    } else {
+      b.rb->setMassProps(0.0, btVector3(0, 0, 0));
+    }
+    b.rb->updateInertiaTensor();
+    ApplyGravity(b);
+  }
+
+  // Drops the broadphase pair of two bodies, with its manifolds, so that contacts made before a
+  // filter change do not linger.
+  void DropPair(Body& a, Body& b) {
+    btBroadphaseProxy* pa = a.rb->getBroadphaseHandle();
+    btBroadphaseProxy* pb = b.rb->getBroadphaseHandle();
+    if (pa != nullptr && pb != nullptr)
+      world.getPairCache()->removeOverlappingPair(pa, pb, &dispatcher);
+  }
+
+  SurfaceId Surface(int body_id, int child, const btVector3& p_W) const {
+    SurfaceId s;
+    s.body = body_id;
+    const Body& b = body(body_id);
+    if (child < 0 || child >= static_cast<int>(b.tags.size())) child = 0;
+    const btTransform X_WS =
+        b.rb->getWorldTransform() * b.tags[static_cast<std::size_t>(child)]->X_BS;
+    const Eigen::Vector3d p_S = FromBtPoint(X_WS.invXform(p_W));
+    if (b.part >= 0) {
+      const CollisionPiece& piece = b.pieces[static_cast<std::size_t>(child)];
+      const PieceFeature f = ClassifyPoint(scene.part(b.part), piece, p_S);
+      s.component = f.component;
+      s.feature = f.feature;
+    } else {
+      s.component = child;
+      s.feature = NearestBoxFace(b.boxes[static_cast<std::size_t>(child)].size / 2, p_S);
+    }
+    return s;
+  }
+
+  void CollectContacts() {
+    contacts.clear();
+    const int n = dispatcher.getNumManifolds();
+    for (int i = 0; i < n; ++i) {
+      const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const int id0 = m->getBody0()->getUserIndex();
+      const int id1 = m->getBody1()->getUserIndex();
+      for (int j = 0; j < m->getNumContacts(); ++j) {
+        const btManifoldPoint& cp = m->getContactPoint(j);
+        if (cp.getDistance() > m->getContactProcessingThreshold()) continue;  // not solved
+        Contact c;
+        c.a = Surface(id0, cp.m_index0, cp.getPositionWorldOnA());
+        c.b = Surface(id1, cp.m_index1, cp.getPositionWorldOnB());
+        c.point_T = FromBtPoint(cp.getPositionWorldOnB());
+        c.normal_T = FromBtDirection(cp.m_normalWorldOnB);
+        c.distance_in = cp.getDistance() / kInch;
+        c.normal_impulse_ns = cp.getAppliedImpulse() * kNewtonsPerUnitForce;
+        const btVector3 imp = cp.m_normalWorldOnB * cp.getAppliedImpulse() +
+                              cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
+                              cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2;
+        c.impulse_on_a_ns = FromBtDirection(imp) * kNewtonsPerUnitForce;
+        contacts.push_back(c);
+      }
+    }
+  }
+
+  const SceneModel& scene;
+  WorldSettings settings;
+  CollisionSettings cs;
+  FrictionTable friction;
+  double friction_scale = 1.0;
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher;
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world;
+  btGjkEpaPenetrationDepthSolver pd_solver;
+  CylinderFaceAlgorithm::CreateFunc cylinder_hull;
+  CylinderFaceAlgorithm::CreateFunc hull_cylinder;
+  std::vector<std::unique_ptr<Body>> bodies;
+  std::vector<Joint> joints;
+  std::vector<Contact> contacts;
+  double time = 0.0;
+  long steps = 0;
+};
+
+PhysicsWorld::PhysicsWorld(const SceneModel& scene, const WorldSettings& settings,
+                           double friction_scale)
+    : impl_(std::make_unique<Impl>(scene, settings, friction_scale)) {}
+
+PhysicsWorld::~PhysicsWorld() = default;
+
+const WorldSettings& PhysicsWorld::settings() const { return impl_->settings; }
+double PhysicsWorld::time_s() const { return impl_->time; }
+long PhysicsWorld::step_count() const { return impl_->steps; }
+int PhysicsWorld::body_count() const { return static_cast<int>(impl_->bodies.size()); }
+const std::string& PhysicsWorld::body_name(BodyId body) const { return impl_->body(body).name; }
+int PhysicsWorld::part_of(BodyId body) const { return impl_->body(body).part; }
+BodyKind PhysicsWorld::kind(BodyId body) const { return impl_->body(body).kind; }
+int PhysicsWorld::piece_count(BodyId body) const {
+  return impl_->body(body).compound->getNumChildShapes();
+}
+double PhysicsWorld::mass_kg(BodyId body) const { return impl_->body(body).mass; }
+
+BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
+                             const PartBodyOptions& options) {
+  Impl& w = *impl_;
+  const Part& part = w.scene.part(part_index);
+  auto owned = std::make_unique<Body>();
+  Body& b = *owned;
+  w.bodies.push_back(std::move(owned));
+  b.name = part.name;
+  b.part = part_index;
+  b.kind = BodyKind::kDynamic;
+
+  DecompositionOptions dec;
+  dec.sides = ChooseSides(w.scene, part, options.clearance_fraction, options.outer_corner_gap);
+  std::vector<CollisionPiece> pieces = DecomposePart(part, dec);
+
+  const MassProperties mp = w.scene.PartMass(part_index);
+  Eigen::Matrix3d R_PB;
+  Eigen::Vector3d moments;
+  PrincipalAxes(mp.inertia_com_P, &R_PB, &moments);
+  const RigidTransform X_PB(R_PB, mp.com_P);
+  const RigidTransform X_BP = X_PB.inverse();
+  b.X_RB = ToBt(X_PB);
+  b.compound = std::make_unique<btCompoundShape>(true, static_cast<int>(pieces.size()));
+  b.pieces.reserve(pieces.size());
+  const double margin = w.settings.margin_in;
+  for (CollisionPiece& piece : pieces) {
+    const Component& comp = part.component(piece.component);
+    const int material = w.MaterialIndex(comp.material.empty() ? part.material : comp.material);
+    const btTransform X_BC = ToBt(X_BP * piece.X_PC);
+    std::vector<btVector3> normals;
+    std::vector<double> offsets;
+    std::unique_ptr<btCollisionShape> shape;
+    if (piece.shape == PieceShape::kBox) {
+      shape = w.MakeBox(piece.half_extents, &normals, &offsets);
+    } else if (piece.shape == PieceShape::kCylinder) {
+      auto cyl = std::make_unique<btCylinderShapeZ>(
+          btVector3(piece.radius * kInch, piece.radius * kInch, piece.half_length * kInch));
+      cyl->setMargin(margin * kInch);  // inside the cylinder: its size is kept
+      shape = std::move(cyl);
+    } else {
+      // Bullet grows a hull by its margin: shrink the piece by it first.
+      std::vector<HalfSpace> planes;
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+      Eigen::Vector3d hi = -lo;
+      for (const Eigen::Vector3d& v : piece.vertices_C) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      for (const PieceFace& f : piece.faces) {
+        planes.push_back(HalfSpace{f.normal_C, f.offset - margin, -1});
+        normals.push_back(ToBtDirection(f.normal_C));
+        offsets.push_back(f.offset * kInch);
+      }
+      const ConvexPolyhedron shrunk = FromHalfSpaces(planes, lo - Eigen::Vector3d::Constant(1),
+                                                     hi + Eigen::Vector3d::Constant(1));
+      if (shrunk.empty() || shrunk.Volume() <= 1e-15) continue;  // thinner than two margins
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Eigen::Vector3d& v : shrunk.Vertices()) hull->addPoint(ToBtPoint(v), false);
+      hull->setMargin(margin * kInch);
+      hull->recalcLocalAabb();
+      shape = std::move(hull);
+    }
+    b.pieces.push_back(piece);
+    w.AddChild(b, std::move(shape), X_BC, piece.component, material, nullptr, std::move(normals),
+               std::move(offsets));
+  }
+  // The pieces vector no longer grows: point the tags at their pieces.
+  for (std::size_t i = 0; i < b.tags.size(); ++i) b.tags[i]->piece = &b.pieces[i];
+  const btVector3 inertia(moments.x() * kInch * kInch, moments.y() * kInch * kInch,
+                          moments.z() * kInch * kInch);
+  w.Finish(b, ToBt(X_TP * X_PB), mp.mass_kg, inertia);
+  return static_cast<BodyId>(w.bodies.size()) - 1;
+}
+
+BodyId PhysicsWorld::AddBoxes(const BoxBodySpec& spec) {
+  Impl& w = *impl_;
+  LAMA_CHECK(!spec.boxes.empty());
+  auto owned = std::make_unique<Body>();
+  Body& b = *owned;
+  w.bodies.push_back(std::move(owned));
+  b.name = spec.name;
+  b.kind = spec.kind;
+  b.boxes = spec.boxes;
+  const RigidTransform X_RB(spec.com_R);
+  b.X_RB = ToBt(X_RB);
+  b.compound = std::make_unique<btCompoundShape>(true, static_cast<int>(spec.boxes.size()));
+  for (std::size_t i = 0; i < spec.boxes.size(); ++i) {
+    const BoxSpec& box = spec.boxes[i];
+    std::vector<btVector3> normals;
+    std::vector<double> offsets;
+    auto shape = w.MakeBox(box.size / 2, &normals, &offsets);
+    w.AddChild(b, std::move(shape), ToBt(X_RB.inverse() * box.X_RB), static_cast<int>(i),
+               w.MaterialIndex(box.material), nullptr, std::move(normals), std::move(offsets));
+  }
+  const btVector3 inertia(spec.inertia_kg_in2.x() * kInch * kInch,
+                          spec.inertia_kg_in2.y() * kInch * kInch,
+                          spec.inertia_kg_in2.z() * kInch * kInch);
+  w.Finish(b, ToBt(spec.X_TR * X_RB), spec.mass_kg, inertia);
+  return static_cast<BodyId>(w.bodies.size()) - 1;
+}
+
+RigidTransform PhysicsWorld::Pose(BodyId id) const {
+  const Body& b = impl_->body(id);
+  return FromBt(b.rb->getWorldTransform() * b.X_RB.inverse());
+}
+
+Eigen::Vector3d PhysicsWorld::Velocity(BodyId id) const {
+  const Body& b = impl_->body(id);
+  const btVector3 origin_R = (b.rb->getWorldTransform() * b.X_RB.inverse()).getOrigin();
+  return FromBtPoint(b.rb->getVelocityInLocalPoint(origin_R - b.rb->getCenterOfMassPosition()));
+}
+
+Eigen::Vector3d PhysicsWorld::AngularVelocity(BodyId id) const {
+  return FromBtDirection(impl_->body(id).rb->getAngularVelocity());
+}
+
+void PhysicsWorld::SetPose(BodyId id, const RigidTransform& X_TR) {
+  Body& b = impl_->body(id);
+  const btTransform X_TB = ToBt(X_TR) * b.X_RB;
+  b.rb->setWorldTransform(X_TB);
+  if (b.kind != BodyKind::kKinematic) {
+    b.rb->setInterpolationWorldTransform(X_TB);
+    b.rb->setLinearVelocity(btVector3(0, 0, 0));
+    b.rb->setAngularVelocity(btVector3(0, 0, 0));
+    impl_->world.updateSingleAabb(b.rb.get());
+  }
+}
+
+void PhysicsWorld::SetKind(BodyId id, BodyKind kind) {
+  Impl& w = *impl_;
+  Body& b = w.body(id);
+  if (b.kind == kind) return;
+  LAMA_CHECK(b.kind != BodyKind::kStatic && kind != BodyKind::kStatic);
+  w.world.removeRigidBody(b.rb.get());
+  b.kind = kind;
+  int flags = b.rb->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT;
+  if (kind == BodyKind::kKinematic) flags |= btCollisionObject::CF_KINEMATIC_OBJECT;
+  b.rb->setCollisionFlags(flags);
+  b.rb->setLinearVelocity(btVector3(0, 0, 0));
+  b.rb->setAngularVelocity(btVector3(0, 0, 0));
+  b.rb->setInterpolationWorldTransform(b.rb->getWorldTransform());
+  w.ApplyMass(b);
+  w.world.addRigidBody(b.rb.get());
+  b.rb->setActivationState(DISABLE_DEACTIVATION);
+  w.ApplyGravity(b);
+}
+
+void PhysicsWorld::SetInertiaScale(BodyId id, double scale) {
+  LAMA_CHECK(scale > 0);
+  Body& b = impl_->body(id);
+  b.inertia_scale = scale;
+  impl_->ApplyMass(b);
+}
+
+void PhysicsWorld::SetGravityEnabled(BodyId id, bool enabled) {
+  Body& b = impl_->body(id);
+  b.gravity = enabled;
+  impl_->ApplyGravity(b);
+}
+
+void PhysicsWorld::SetRotationAxes(BodyId id, bool x, bool y, bool z) {
+  impl_->body(id).rb->setAngularFactor(btVector3(x ? 1 : 0, y ? 1 : 0, z ? 1 : 0));
+}
+
+void PhysicsWorld::SetBoxPose(BodyId id, int box, const RigidTransform& X_RB) {
+  Body& b = impl_->body(id);
+  LAMA_CHECK(b.part < 0 && box >= 0 && box < static_cast<int>(b.boxes.size()));
+  const btTransform X_BS = b.X_RB.inverse() * ToBt(X_RB);
+  b.boxes[static_cast<std::size_t>(box)].X_RB = X_RB;
+  b.tags[static_cast<std::size_t>(box)]->X_BS = X_BS;
+  b.compound->updateChildTransform(box, X_BS, true);
+  impl_->world.updateSingleAabb(b.rb.get());
+}
+
+void PhysicsWorld::SetCollisionEnabled(BodyId a, BodyId b, bool enabled) {
+  Body& ba = impl_->body(a);
+  Body& bb = impl_->body(b);
+  ba.rb->setIgnoreCollisionCheck(bb.rb.get(), !enabled);
+  bb.rb->setIgnoreCollisionCheck(ba.rb.get(), !enabled);
+  if (!enabled) impl_->DropPair(ba, bb);
+}
+
+void PhysicsWorld::SetBoxCollisionEnabled(BodyId body, int box, BodyId other, bool enabled) {
+  Body& b = impl_->body(body);
+  LAMA_CHECK(b.part < 0 && box >= 0 && box < static_cast<int>(b.tags.size()));
+  b.tags[static_cast<std::size_t>(box)]->ignore_body = enabled ? -1 : other;
+  // Rebuilt at the next step without the contacts the filter now drops.
+  impl_->DropPair(b, impl_->body(other));
+}
+
+void PhysicsWorld::ApplyForce(BodyId id, const Eigen::Vector3d& force_n) {
+  impl_->body(id).rb->applyCentralForce(ToBtDirection(force_n / kNewtonsPerUnitForce));
+}
+
+void PhysicsWorld::ApplyTorque(BodyId id, const Eigen::Vector3d& torque_nm) {
+  impl_->body(id).rb->applyTorque(ToBtDirection(torque_nm / kNmPerUnitTorque));
+}
+
+JointId PhysicsWorld::AddGrip(BodyId holder, BodyId held, const RigidTransform& X_TG,
+                              const GripLimits& limits) {
+  Impl& w = *impl_;
+  Body& a = w.body(holder);
+  Body& b = w.body(held);
+  const btTransform G = ToBt(X_TG);
+  Joint j;
+  j.holder = holder;
+  j.held = held;
+  j.grip = std::make_unique<GripConstraint>(
+      *a.rb, *b.rb, a.rb->getWorldTransform().inverseTimes(G),
+      b.rb->getWorldTransform().inverseTimes(G), limits.force_n / kNewtonsPerUnitForce,
+      limits.torque_nm / kNmPerUnitTorque, w.settings.joint_erp);
+  // Collisions between the two stay as they are: the caller decides (the fingers holding a part do
+  // not collide with it; the wrist does).
+  w.world.addConstraint(j.grip.get(), false);
+  w.joints.push_back(std::move(j));
+  return static_cast<JointId>(w.joints.size()) - 1;
+}
+
+void PhysicsWorld::RemoveJoint(JointId joint) {
+  Impl& w = *impl_;
+  LAMA_CHECK(joint >= 0 && joint < static_cast<int>(w.joints.size()));
+  Joint& j = w.joints[static_cast<std::size_t>(joint)];
+  if (!j.grip) return;
+  w.world.removeConstraint(j.grip.get());
+  j.grip.reset();
+}
+
+GripState PhysicsWorld::Grip(JointId joint) const {
+  const Impl& w = *impl_;
+  LAMA_CHECK(joint >= 0 && joint < static_cast<int>(w.joints.size()));
+  const Joint& j = w.joints[static_cast<std::size_t>(joint)];
+  GripState s;
+  if (!j.grip) return s;
+  s.slip_in = j.grip->slip_length() / kInch;
+  s.slip_rad = j.grip->slip_angle();
+  s.slipping = j.grip->slipping();
+  s.force_on_held_T =
+      FromBtDirection(j.grip->feedback().m_appliedForceBodyB) * kNewtonsPerUnitForce;
+  return s;
+}
+
+void PhysicsWorld::Step() {
+  Impl& w = *impl_;
+  // Solver distance of contacts: the base plus twice what a body can travel in one step, so an
+  // approaching contact is solved before it is reached while resting ones stay few.
+  const double dt = w.settings.time_step_s;
+  const double base = w.settings.solver_contact_distance_in * kInch;
+  for (auto& b : w.bodies) {
+    btRigidBody& rb = *b->rb;
+    if (b->kind == BodyKind::kStatic) {
+      rb.setContactProcessingThreshold(BT_LARGE_FLOAT);
+      continue;
+    }
+    const double travel =
+        (rb.getLinearVelocity().length() + rb.getAngularVelocity().length() * b->radius) * dt;
+    rb.setContactProcessingThreshold(base + 2.0 * travel);
+  }
+  for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
+    btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
+    m->setContactProcessingThreshold(std::min(m->getBody0()->getContactProcessingThreshold(),
+                                              m->getBody1()->getContactProcessingThreshold()));
+  }
+  w.world.stepSimulation(w.settings.time_step_s, 0, w.settings.time_step_s);
+  for (Joint& j : w.joints) {
+    if (j.grip) j.grip->AfterStep();
+  }
+  w.CollectContacts();
+  w.time += w.settings.time_step_s;
+  ++w.steps;
+}
+
+PhysicsWorld::Stats PhysicsWorld::stats() const {
+  Stats s;
+  s.manifolds = impl_->dispatcher.getNumManifolds();
+  s.points = static_cast<int>(impl_->contacts.size());
+  s.exact_pairs = impl_->cs.exact_pairs;
+  s.gjk_pairs = impl_->cs.gjk_pairs;
+  return s;
+}
+
+const std::vector<Contact>& PhysicsWorld::contacts() const { return impl_->contacts; }
+
+std::vector<Contact> PhysicsWorld::ContactsBetween(BodyId a, BodyId b) const {
+  struct Callback : btCollisionWorld::ContactResultCallback {
+    const Impl* w = nullptr;
+    std::vector<Contact> out;
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int i0,
+                             const btCollisionObjectWrapper* w1, int, int i1) override {
+      Contact c;
+      c.a = w->Surface(w0->getCollisionObject()->getUserIndex(), i0, cp.getPositionWorldOnA());
+      c.b = w->Surface(w1->getCollisionObject()->getUserIndex(), i1, cp.getPositionWorldOnB());
+      c.point_T = FromBtPoint(cp.getPositionWorldOnB());
+      c.normal_T = FromBtDirection(cp.m_normalWorldOnB);
+      c.distance_in = cp.getDistance() / kInch;
+      out.push_back(c);
+      return 0;
+    }
+  } cb;
+  cb.w = impl_.get();
+  cb.m_closestDistanceThreshold = impl_->settings.contact_threshold_in * kInch;
+  impl_->world.contactPairTest(impl_->body(a).rb.get(), impl_->body(b).rb.get(), cb);
+  return cb.out;
+}
+
+std::string PhysicsWorld::SurfaceName(const SurfaceId& s) const {
+  const Body& b = impl_->body(s.body);
+  if (b.part >= 0) {
+    const Part& part = impl_->scene.part(b.part);
+    return part.name + "/" + part.component(s.component).name + "/" +
+           std::string(ToString(s.feature));
+  }
+  const std::string& box = b.boxes[static_cast<std::size_t>(s.component)].name;
+  if (box == b.name) return b.name + "/" + std::string(ToString(s.feature));
+  return b.name + "/" + box + "/" + std::string(ToString(s.feature));
+}
+
+}  // namespace lama::physics

@@ -1,0 +1,62 @@
+#pragma once
+// Internal to engine/physics (includes Bullet): what every collision shape of the world carries in
+// its user pointer, so that the process-wide Bullet hooks (collision_hooks.h) and the exact
+// pin-in-hole contact (cylinder_face_collision.h) can work from the shapes alone, and contacts map
+// back to (body, component, feature).
+
+#include <btBulletDynamicsCommon.h>
+
+#include <vector>
+
+#include "engine/physics/part_pieces.h"
+
+namespace lama::physics {
+
+// Coulomb coefficients between the world's materials (scaled by the friction fault factor).
+struct FrictionTable {
+  std::vector<std::string> materials;
+  std::vector<double> mu;  // row-major, materials.size() squared
+  double Get(int a, int b) const {
+    if (a < 0 || b < 0) return mu.empty() ? 0.3 : mu[0];
+    return mu[static_cast<std::size_t>(a) * materials.size() + static_cast<std::size_t>(b)];
+  }
+};
+
+// Thresholds the hooks use, in Bullet units (mm, s).
+struct CollisionSettings {
+  double cull_distance = 0.0;    // pairs farther apart than this are not handed to the narrow phase
+  double exact_threshold = 0.0;  // exact contacts are added closer than this (+ approach)
+  bool exact_enabled = true;
+  double exact_max_tilt = 0.25;       // rad: beyond it a pin is left to GJK
+  double exact_edge_tolerance = 0.0;  // penetration at a face's edge that still counts as inside
+  double time_step = 0.0;
+  // Pair evaluations by the exact contact and by GJK (the fallback), for the benchmark.
+  mutable long exact_pairs = 0;
+  mutable long gjk_pairs = 0;
+};
+
+struct ShapeTag {
+  const btCollisionObject* object = nullptr;      // the body this shape belongs to
+  btTransform X_BS = btTransform::getIdentity();  // the shape in the body's centre-of-mass frame
+  int body = -1;
+  int child = -1;      // index in the body's compound
+  int component = -1;  // the part component (parts) or the box index (box bodies)
+  int material = -1;   // index into the friction table
+  const CollisionPiece* piece = nullptr;  // parts: the piece this shape is (faces in C, inches)
+  // Planes n . x <= d of the shape in its own frame (Bullet units), for culling: a box's faces or a
+  // piece's faces. Empty for cylinders.
+  std::vector<btVector3> plane_normals;
+  std::vector<double> plane_offsets;
+  const FrictionTable* friction = nullptr;
+  const CollisionSettings* settings = nullptr;
+  int ignore_body =
+      -1;  // this shape does not collide with that body (fingers and the part they hold)
+
+  btTransform WorldTransform() const { return object->getWorldTransform() * X_BS; }
+};
+
+inline const ShapeTag* TagOf(const btCollisionShape* shape) {
+  return shape == nullptr ? nullptr : static_cast<const ShapeTag*>(shape->getUserPointer());
+}
+
+}  // namespace lama::physics

@@ -1,0 +1,170 @@
+#include "engine/physics/part_pieces.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/common/units.h"
+#include "engine/model/loader.h"
+
+namespace lama::physics {
+namespace {
+
+const SceneModel& Parts() {
+  static const SceneModel scene =
+      LoadScene(std::string(LAMA_SOURCE_DIR) + "/scenes/enya15_parts.yaml");
+  return scene;
+}
+
+double TotalVolume(const std::vector<CollisionPiece>& pieces) {
+  double v = 0;
+  for (const CollisionPiece& p : pieces) v += p.volume_in3;
+  return v;
+}
+
+// A point of C is covered by some piece (inside all of its face planes).
+bool Covered(const std::vector<CollisionPiece>& pieces, int component, const Eigen::Vector3d& p) {
+  for (const CollisionPiece& piece : pieces) {
+    if (piece.component != component || piece.shape != PieceShape::kConvexHull) continue;
+    bool inside = true;
+    for (const PieceFace& f : piece.faces) {
+      if (f.normal_C.dot(p) > f.offset + 1e-12) {
+        inside = false;
+        break;
+      }
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
+TEST(SidesTest, CornersStayBelowTheGap) {
+  // The rod's small-end hole: radius 0.081 in, 0.0005 in clearance: a tenth of it is 5e-5 in.
+  const int n = SidesForCornerGap(0.081, 5e-5, 8);
+  EXPECT_EQ(n % 4, 0);
+  EXPECT_LE(0.081 * (1 / std::cos(kPi / n) - 1), 5e-5);
+  EXPECT_GT(0.081 * (1 / std::cos(kPi / (n - 4)) - 1), 5e-5);
+  EXPECT_EQ(SidesForCornerGap(0.081, 1.0, 8), 8);  // never fewer than asked for
+}
+
+TEST(SidesTest, TightestClearanceComesFromTheScene) {
+  EXPECT_NEAR(TightestClearance(Parts(), 0.081), 0.0005, 1e-12);  // the pin in the small end
+  EXPECT_TRUE(std::isinf(TightestClearance(Parts(), 0.05)));      // nothing that thin
+  const Part& rod = Parts().part(Parts().FindPart("PISTON-ROD"));
+  const std::vector<int> sides = ChooseSides(Parts(), rod, 0.1, 0.001);
+  const int hole = rod.FindComponent("PIN-END-HOLE");
+  const int host = rod.FindComponent("PIN-END-CYL");
+  EXPECT_LE(0.081 * (1 / std::cos(kPi / sides[hole]) - 1), 0.1 * 0.0005);
+  EXPECT_EQ(sides[host], sides[hole]);  // coaxial: clean sectors
+}
+
+TEST(DecomposeTest, RingAroundACoaxialHoleIsOneSectorPerSide) {
+  const Part& rod = Parts().part(Parts().FindPart("PISTON-ROD"));
+  DecompositionOptions opt;
+  opt.sides = ChooseSides(Parts(), rod, 0.1, 0.001);
+  const std::vector<CollisionPiece> pieces = DecomposePart(rod, opt);
+  const int host = rod.FindComponent("PIN-END-CYL");
+  const int hole = rod.FindComponent("PIN-END-HOLE");
+  int count = 0;
+  double volume = 0;
+  for (const CollisionPiece& p : pieces) {
+    if (p.component != host) continue;
+    ++count;
+    volume += p.volume_in3;
+    ASSERT_EQ(p.shape, PieceShape::kConvexHull);
+    ASSERT_EQ(p.hole_faces.size(), 1u);
+    const PieceFace& f = p.faces[static_cast<std::size_t>(p.hole_faces[0])];
+    EXPECT_EQ(f.origin.component, hole);
+    EXPECT_EQ(f.origin.feature, FeatureKind::kSide);
+    // The face is tangent to the true hole; its normal points out of the piece, into the hole.
+    EXPECT_NEAR(f.offset, -0.081, 1e-12);
+    EXPECT_NEAR(f.normal_C.z(), 0.0, 1e-12);
+  }
+  const int n = opt.sides[static_cast<std::size_t>(hole)];
+  EXPECT_EQ(count, n);
+  // Annulus between the two circumscribed polygons.
+  const double ring = n * std::tan(kPi / n) * (0.134 * 0.134 - 0.081 * 0.081) * 0.16;
+  EXPECT_NEAR(volume, ring, 1e-9);
+  // The bar and the shaft end are there too; nothing of the part is lost.
+  EXPECT_GT(TotalVolume(pieces), volume);
+}
+
+TEST(DecomposeTest, PistonPiecesCoverTheMaterialAndNotTheHoles) {
+  const Part& piston = Parts().part(Parts().FindPart("PISTON"));
+  DecompositionOptions opt;
+  opt.sides = ChooseSides(Parts(), piston, 0.1, 0.001);
+  const std::vector<CollisionPiece> pieces = DecomposePart(piston, opt);
+  const int body = piston.FindComponent("BODY");
+  EXPECT_GT(pieces.size(), 50u);
+  EXPECT_LT(pieces.size(), 2000u);
+  // Sample points: inside a hole -> no piece; in the material -> some piece.
+  const RigidTransform X_body_hole = piston.component(body).X_PC.inverse() *
+                                     piston.component(piston.FindComponent("PIN-HOLE")).X_PC;
+  EXPECT_FALSE(Covered(pieces, body, X_body_hole * Eigen::Vector3d(0.02, 0.0, 0.25)));  // pin-hole
+  EXPECT_FALSE(Covered(pieces, body, Eigen::Vector3d(0, 0.1, -0.1)));                   // cavity
+  EXPECT_TRUE(Covered(pieces, body, Eigen::Vector3d(0, 0, 0.24)));                      // crown
+  EXPECT_TRUE(Covered(pieces, body, X_body_hole * Eigen::Vector3d(0.09, 0.0, 0.25)));   // boss
+  EXPECT_TRUE(Covered(pieces, body, Eigen::Vector3d(0.0, 0.28, -0.2)));                 // skirt
+  // Total volume: the body's polygon prism minus the holes' (overlapping) volumes, estimated by
+  // sampling a grid.
+  int inside = 0;
+  int total = 0;
+  const int k = 24;
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      for (int l = 0; l < k; ++l) {
+        const Eigen::Vector3d p(-0.2945 + 0.589 * (i + 0.5) / k, -0.2945 + 0.589 * (j + 0.5) / k,
+                                -0.275 + 0.55 * (l + 0.5) / k);
+        ++total;
+        if (Covered(pieces, body, p)) ++inside;
+        // Consistency: covered exactly when in the body and in no hole.
+        bool material = piston.component(body).primitive.ContainsPoint(p);
+        for (const Component& c : piston.components) {
+          if (!c.primitive.is_hole()) continue;
+          const RigidTransform X = piston.component(body).X_PC.inverse() * c.X_PC;
+          if (c.primitive.ContainsPoint(X.inverse() * p, 1e-4)) material = false;
+        }
+        const double rho = p.head<2>().norm();
+        if (std::abs(rho - 0.2945) < 2e-3) continue;  // polygon vs circle at the skirt
+        bool near_hole = false;
+        for (const Component& c : piston.components) {
+          if (!c.primitive.is_hole()) continue;
+          const RigidTransform X = piston.component(body).X_PC.inverse() * c.X_PC;
+          const Eigen::Vector3d q = X.inverse() * p;
+          if (c.primitive.ContainsPoint(q, 2e-3) && !c.primitive.ContainsPoint(q, -2e-3))
+            near_hole = true;
+        }
+        if (near_hole) continue;
+        EXPECT_EQ(Covered(pieces, body, p), material) << p.transpose();
+      }
+    }
+  }
+  EXPECT_GT(inside, total / 10);
+}
+
+TEST(DecomposeTest, ClassifiesContactsOnPieces) {
+  const Part& rod = Parts().part(Parts().FindPart("PISTON-ROD"));
+  DecompositionOptions opt;
+  opt.sides = ChooseSides(Parts(), rod, 0.1, 0.001);
+  const std::vector<CollisionPiece> pieces = DecomposePart(rod, opt);
+  const int host = rod.FindComponent("PIN-END-CYL");
+  const int hole = rod.FindComponent("PIN-END-HOLE");
+  for (const CollisionPiece& p : pieces) {
+    if (p.component != host) continue;
+    const PieceFace& f = p.faces[static_cast<std::size_t>(p.hole_faces[0])];
+    const Eigen::Vector3d radial = -f.normal_C;  // from the axis into the material
+    const Eigen::Vector3d on_hole = radial * 0.081;
+    const PieceFeature a = ClassifyPoint(rod, p, on_hole);
+    EXPECT_EQ(a.component, hole);
+    EXPECT_EQ(a.feature, FeatureKind::kSide);
+    const PieceFeature b = ClassifyPoint(rod, p, radial * 0.11 + Eigen::Vector3d(0, 0, 0.08));
+    EXPECT_EQ(b.component, host);
+    EXPECT_EQ(b.feature, FeatureKind::kTop);
+    const PieceFeature c = ClassifyPoint(rod, p, radial * 0.134);
+    EXPECT_EQ(c.component, host);
+    EXPECT_EQ(c.feature, FeatureKind::kSide);
+  }
+}
+
+}  // namespace
+}  // namespace lama::physics
