@@ -7,3 +7,9 @@ lama_library(lama_cli_lib
 add_executable(lama main.cc)
 target_link_libraries(lama PRIVATE lama_cli_lib)
 set_target_properties(lama PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# lama physics-check (issue #3): the physics calibration experiments.
+lama_library(lama_cli_physics SOURCES cmd_physics_check.cc
+  DEPS lama_physics_checks lama_model nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11)
+target_compile_definitions(lama_cli_physics PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(lama PRIVATE lama_cli_physics)

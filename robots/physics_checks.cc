@@ -2,11 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <optional>
+#include <type_traits>
 
 #include "engine/common/error.h"
 #include "robots/simulated_little_robot.h"
@@ -18,6 +21,13 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// This thread's CPU time (s).
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 struct Box3 {
@@ -149,6 +159,23 @@ double Angle(const RigidTransform& a, const RigidTransform& b) {
 
 std::size_t I(Axis a) { return static_cast<std::size_t>(a); }
 
+// Runs `f` (a Move or Hold), adding its wall time to the check's stepping time.
+template <typename F>
+auto Stepping(CheckResult* r, F&& f) {
+  const Clock::time_point t0 = Clock::now();
+  const double c0 = CpuSeconds();
+  if constexpr (std::is_void_v<decltype(f())>) {
+    f();
+    r->step_wall_s += Seconds(t0);
+    r->step_cpu_s += CpuSeconds() - c0;
+  } else {
+    auto out = f();
+    r->step_wall_s += Seconds(t0);
+    r->step_cpu_s += CpuSeconds() - c0;
+    return out;
+  }
+}
+
 }  // namespace
 
 CheckResult CheckTightFit(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
@@ -178,7 +205,7 @@ CheckResult CheckTightFit(const Scenario& rod_on_pin, const PhysicsCheckOptions&
   MotionRequest m = MoveAxis(Axis::kX, robot->ReadAxes()[I(Axis::kX)] - full - 0.05,
                              Test(ForceChannel::kX, ForceCondition::Op::kLess, -push));
   m.servos = {{Axis::kY, 0.0}, {Axis::kZ, 0.0}};
-  const MotionResult res = robot->Move(m);
+  const MotionResult res = Stepping(&r, [&] { return robot->Move(m); });
   const RigidTransform X_TR1 = robot->PartPoses()[static_cast<std::size_t>(fit.hole_part)];
   const double depth = X_TR0.translation().x() - X_TR1.translation().x();
   const double error = std::abs(depth - full);
@@ -226,8 +253,10 @@ CheckResult CheckRimLanding(const Scenario& rod_on_pin, const PhysicsCheckOption
   const auto [face0, tip0] = face_and_tip();
   const double x_rim = robot->TrueAxes()[I(Axis::kX)] - (face0 - tip0);
   const double detect = Param(robot->model(), "detect-contact");
-  const MotionResult res = robot->Move(
-      MoveAxis(Axis::kX, x_rim - 0.1, Test(ForceChannel::kX, ForceCondition::Op::kLess, -detect)));
+  const MotionResult res = Stepping(&r, [&] {
+    return robot->Move(MoveAxis(Axis::kX, x_rim - 0.1,
+                                Test(ForceChannel::kX, ForceCondition::Op::kLess, -detect)));
+  });
   const auto [face1, tip1] = face_and_tip();
   const double inside = tip1 - face1;  // how far the peg's tip is past the hole's face
   const double error = std::abs(res.end[I(Axis::kX)] - x_rim);
@@ -266,9 +295,11 @@ CheckResult CheckTableTouch(const Scenario& rod_on_pin, const PhysicsCheckOption
       PartBox(robot->scene().part(part), robot->PartPoses()[static_cast<std::size_t>(part)]).lo.z();
   const double z_contact = robot->TrueAxes()[I(Axis::kZ)] - low;  // the table's top is z = 0
   const double detect = Param(robot->model(), "detect-contact");
-  const MotionResult res =
-      robot->Move(MoveAxis(Axis::kZ, std::max(robot->model().axis(Axis::kZ).min, z_contact - 0.1),
-                           Test(ForceChannel::kZ, ForceCondition::Op::kLess, -detect)));
+  const MotionResult res = Stepping(&r, [&] {
+    return robot->Move(MoveAxis(Axis::kZ,
+                                std::max(robot->model().axis(Axis::kZ).min, z_contact - 0.1),
+                                Test(ForceChannel::kZ, ForceCondition::Op::kLess, -detect)));
+  });
   const double error = std::abs(res.end[I(Axis::kZ)] - z_contact);
   r.pass = res.termination == Termination::kForce && error <= 0.001;
   Figure(&r, "contact_z_in", z_contact);
@@ -303,9 +334,11 @@ CheckResult CheckOverforce(const Scenario& rod_on_pin, const PhysicsCheckOptions
   auto robot = MakeSimulatedLittleRobot(HandOverTable(rod_on_pin, kOverTable), sim);
   const double range = robot->model().sensor.force_range_n;
   // A guard above anything the sensor can read, let alone what the table pushes back with.
-  const MotionResult res =
-      robot->Move(MoveAxis(Axis::kZ, robot->model().axis(Axis::kZ).min,
-                           Test(ForceChannel::kZ, ForceCondition::Op::kLess, -(range + 10.0))));
+  const MotionResult res = Stepping(&r, [&] {
+    return robot->Move(
+        MoveAxis(Axis::kZ, robot->model().axis(Axis::kZ).min,
+                 Test(ForceChannel::kZ, ForceCondition::Op::kLess, -(range + 10.0))));
+  });
   double lowest = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < robot->scene().parts.size(); ++i) {
     if (!robot->PartPresent(static_cast<int>(i))) continue;
@@ -374,7 +407,7 @@ CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOpti
   // Push the small end against the block with a force servo on x until nothing moves.
   MotionRequest m;
   m.servos = {{Axis::kX, -push}};
-  const MotionResult res = robot->Move(m);
+  const MotionResult res = Stepping(&r, [&] { return robot->Move(m); });
   // Average the readings and the true force on the block over the next 0.25 s.
   const int n = static_cast<int>(std::lround(0.25 / options.world.time_step_s));
   double read = 0.0;
@@ -385,7 +418,7 @@ CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOpti
     if (robot->world().body_name(b) == "FIXTURE") block_body = b;
   }
   for (int i = 0; i < n; ++i) {
-    robot->Hold(dt);
+    Stepping(&r, [&] { robot->Hold(dt); });
     read += robot->ReadForces().x;
     for (const physics::Contact& c : robot->world().contacts()) {
       // The force on the block is minus the impulse on the other side.
@@ -421,12 +454,12 @@ CheckResult CheckNoise(const Scenario& rod_on_pin, const PhysicsCheckOptions& op
   auto robot = MakeSimulatedLittleRobot(HandOverTable(rod_on_pin, kOverTable), Exact(options));
   const ForceSensorModel& model = robot->model().sensor;
   const double dt = options.world.time_step_s;
-  robot->Hold(0.05);
+  Stepping(&r, [&] { robot->Hold(0.05); });
   const int n = 1000;
   double sum[4] = {0, 0, 0, 0};
   double sq[4] = {0, 0, 0, 0};
   for (int i = 0; i < n; ++i) {
-    robot->Hold(dt);
+    Stepping(&r, [&] { robot->Hold(dt); });
     const ForceReading f = robot->ReadForces();
     const ForceReading t = robot->TrueForces();
     const double d[4] = {f.x - t.x, f.y - t.y, f.z - t.z, f.r - t.r};
@@ -492,13 +525,15 @@ CheckResult CheckSlip(const Scenario& rod_on_pin, const PhysicsCheckOptions& opt
   // Below the limit: half of it, held by a force servo until nothing moves.
   MotionRequest low;
   low.servos = {{Axis::kY, 0.5 * predicted}};
-  robot->Move(low);
+  Stepping(&r, [&] { robot->Move(low); });
   const double turn_low = turned();
   const double peak_low = peak;
   // Beyond it: push 0.15 in further, guarded well above the predicted load.
-  const MotionResult high =
-      robot->Move(MoveAxis(Axis::kY, robot->ReadAxes()[I(Axis::kY)] + 0.15,
-                           Test(ForceChannel::kY, ForceCondition::Op::kGreater, 3.0 * predicted)));
+  const MotionResult high = Stepping(&r, [&] {
+    return robot->Move(
+        MoveAxis(Axis::kY, robot->ReadAxes()[I(Axis::kY)] + 0.15,
+                 Test(ForceChannel::kY, ForceCondition::Op::kGreater, 3.0 * predicted)));
+  });
   const double turn_high = turned();
   r.pass = turn_low < 1e-3 && turn_high > 0.02;
   Figure(&r, "predicted_slip_force_n", predicted);
@@ -537,9 +572,11 @@ CheckResult CheckDeterminism(const Scenario& rod_on_pin, const PhysicsCheckOptio
     };
     auto robot = MakeSimulatedLittleRobot(rod_on_pin, sim);
     const double detect = Param(robot->model(), "detect-contact");
-    robot->Move(MoveAxis(Axis::kX, robot->ReadAxes()[I(Axis::kX)] - 0.1,
-                         Test(ForceChannel::kX, ForceCondition::Op::kLess, -detect)));
-    robot->Move(MoveAxis(Axis::kZ, robot->ReadAxes()[I(Axis::kZ)] + 0.02, std::nullopt));
+    Stepping(&r, [&] {
+      robot->Move(MoveAxis(Axis::kX, robot->ReadAxes()[I(Axis::kX)] - 0.1,
+                           Test(ForceChannel::kX, ForceCondition::Op::kLess, -detect)));
+      robot->Move(MoveAxis(Axis::kZ, robot->ReadAxes()[I(Axis::kZ)] + 0.02, std::nullopt));
+    });
     sim_time += robot->TimeSeconds();
     return out;
   };
@@ -576,12 +613,58 @@ std::vector<CheckResult> RunPhysicsChecks(const Scenario& rod_on_pin,
           CheckSlip(rod_on_pin, options),         CheckDeterminism(rod_on_pin, options)};
 }
 
+RealtimeMeasure MeasureRealtime(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
+  RealtimeMeasure out;
+  SimulationOptions sim;
+  sim.seed = options.seed;
+  sim.world = options.world;
+  sim.noise = false;
+  auto robot = MakeSimulatedLittleRobot(rod_on_pin, sim);
+  const Fit fit = FindFit(robot->scene());
+  const double detect = Param(robot->model(), "detect-contact");
+  const double push = Param(robot->model(), "inserting-force");
+  auto phase = [&](const std::string& name, const MotionRequest& m) {
+    RealtimePhase p;
+    p.name = name;
+    const long s0 = robot->steps();
+    const double t0 = robot->TimeSeconds();
+    const Clock::time_point w0 = Clock::now();
+    const double c0 = CpuSeconds();
+    robot->Move(m);
+    p.wall_s = Seconds(w0);
+    p.cpu_s = CpuSeconds() - c0;
+    p.sim_s = robot->TimeSeconds() - t0;
+    p.steps = robot->steps() - s0;
+    out.sim_s += p.sim_s;
+    out.wall_s += p.wall_s;
+    out.cpu_s += p.cpu_s;
+    out.steps += p.steps;
+    out.phases.push_back(p);
+  };
+  auto at = [&](Axis a) { return robot->ReadAxes()[I(a)]; };
+  const double x0 = at(Axis::kX);
+  const double y0 = at(Axis::kY);
+  const double z0 = at(Axis::kZ);
+  phase("lift", MoveAxis(Axis::kZ, z0 + 0.3, std::nullopt));
+  phase("lower", MoveAxis(Axis::kZ, z0, std::nullopt));
+  phase("aside", MoveAxis(Axis::kY, y0 + 4 * fit.clearance, std::nullopt));
+  phase("land",
+        MoveAxis(Axis::kX, x0 - 0.2, Test(ForceChannel::kX, ForceCondition::Op::kLess, -detect)));
+  phase("back", MoveAxis(Axis::kX, at(Axis::kX) + 0.02, std::nullopt));
+  phase("align", MoveAxis(Axis::kY, y0, std::nullopt));
+  MotionRequest insert =
+      MoveAxis(Axis::kX, x0 - 0.5, Test(ForceChannel::kX, ForceCondition::Op::kLess, -push));
+  insert.servos = {{Axis::kY, 0.0}, {Axis::kZ, 0.0}};
+  phase("push-into", insert);
+  return out;
+}
+
 double RealtimeFactor(const std::vector<CheckResult>& results) {
   double sim = 0.0;
   double wall = 0.0;
   for (const CheckResult& r : results) {
     sim += r.sim_s;
-    wall += r.wall_s;
+    wall += r.step_wall_s;
   }
   return wall > 0 ? sim / wall : 0.0;
 }

@@ -31,7 +31,9 @@ struct CheckResult {
   std::vector<CheckFigure> figures;
   std::vector<std::pair<std::string, std::string>> labels;  // e.g. termination
   double sim_s = 0.0;                                       // simulated time of the check
-  double wall_s = 0.0;  // wall time of the check (building worlds included)
+  double step_wall_s = 0.0;  // wall time spent stepping the physics (in Move and Hold)
+  double step_cpu_s = 0.0;   // the same in this thread's CPU time (unaffected by other load)
+  double wall_s = 0.0;       // wall time of the whole check, building the worlds included
 };
 
 struct PhysicsCheckOptions {
@@ -52,7 +54,32 @@ CheckResult CheckDeterminism(const Scenario& rod_on_pin, const PhysicsCheckOptio
 std::vector<CheckResult> RunPhysicsChecks(const Scenario& rod_on_pin,
                                           const PhysicsCheckOptions& options);
 
-// Simulated seconds per wall second over the checks' physics (the full piston scene).
+// The realtime factor of the full piston scene at the step the fit needs, on a fixed piece of the
+// rod-on-pin assembly (no noise): the rod carried up and back down in free space, moved four
+// clearances aside and landed on the pin's rim by a guarded move, backed off and realigned, and
+// pushed over the pin until it meets the vise (PUSH-INTO with y and z servoed to zero force).
+// Simulated seconds per wall second (and per CPU second) spent stepping, per phase and in total.
+struct RealtimePhase {
+  std::string name;
+  double sim_s = 0.0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  long steps = 0;
+};
+struct RealtimeMeasure {
+  std::vector<RealtimePhase> phases;
+  double sim_s = 0.0;
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+  long steps = 0;
+  double realtime_factor() const { return wall_s > 0 ? sim_s / wall_s : 0.0; }
+  double realtime_factor_cpu() const { return cpu_s > 0 ? sim_s / cpu_s : 0.0; }
+};
+RealtimeMeasure MeasureRealtime(const Scenario& rod_on_pin, const PhysicsCheckOptions& options);
+
+// Simulated seconds per wall second spent stepping, over the checks (all in the full piston
+// scene: three parts, hand, vise). Building a world (about 20 ms) is left out: it happens once a
+// run.
 double RealtimeFactor(const std::vector<CheckResult>& results);
 
 }  // namespace lama

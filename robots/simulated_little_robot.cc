@@ -385,6 +385,7 @@ void SimulatedLittleRobot::GripPart(int part, double width) {
   world_->SetBoxCollisionEnabled(hand_, kFingerMinusBox, body, false);
   const double mass = world_->mass_kg(body);
   if (mass < options_.hand_mass_kg) world_->SetInertiaScale(body, options_.hand_mass_kg / mass);
+  world_->SetSleepAllowed(body, false);
   // The grip frame: between the fingers, at the centre of the patch where the part meets the
   // fingers' faces; x is the closing direction.
   const HandModel& hm = robot_.hand;
@@ -420,6 +421,7 @@ void SimulatedLittleRobot::ReleaseGrip() {
   world_->SetBoxCollisionEnabled(hand_, kFingerPlusBox, body, true);
   world_->SetBoxCollisionEnabled(hand_, kFingerMinusBox, body, true);
   world_->SetInertiaScale(body, 1.0);
+  world_->SetSleepAllowed(body, true);
   held_part_ = -1;
   grip_joint_ = -1;
 }
@@ -703,6 +705,15 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
         {g.axis, AxisProfile(cmd_[Idx(g.axis)], target, s.max_speed, s.max_accel)});
   }
   motion.servos = request.servos;
+  // Closing fingers (or jaws) already closed on a part stop at once: the grip force is there.
+  for (const Motion::Goal& g : motion.goals) {
+    if (g.axis == Axis::kG && held_part_ >= 0 &&
+        g.profile.target() + errors_[Idx(Axis::kG)] <= grip_width_ + 1e-9)
+      motion.gripped = true;
+    if (g.axis == Axis::kVG && clamped_part_ >= 0 &&
+        g.profile.target() + errors_[Idx(Axis::kVG)] <= vg_true_ + 1e-9)
+      motion.clamped = true;
+  }
   {
     const BodyId held = held_part_ >= 0 ? part_bodies_[static_cast<std::size_t>(held_part_)] : -1;
     for (const Contact& c : world_->contacts()) {

@@ -25,5 +25,13 @@ add_dependencies(e2e_check_test lama)
 
 # The Bullet world and the simulated Little Robot (issue #3).
 lama_test(physics_test LABEL physics
-  SOURCES physics/part_pieces_test.cc
-  DEPS lama_physics lama_model)
+  SOURCES physics/part_pieces_test.cc physics/physics_world_test.cc physics/robot_parts_test.cc
+          physics/simulated_robot_test.cc
+  DEPS lama_physics lama_sim_robot lama_model)
+lama_test(physics_checks_test LABEL physics
+  SOURCES physics/physics_checks_test.cc
+  DEPS lama_physics_checks lama_model)
+lama_test(e2e_physics_check_test LABEL e2e LABELS physics
+  SOURCES e2e/physics_check_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(e2e_physics_check_test lama)

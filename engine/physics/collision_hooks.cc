@@ -3,6 +3,7 @@
 #include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCompoundCompoundCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
 
 #include "engine/physics/shape_tag.h"
 
@@ -55,8 +56,9 @@ bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
   return !SeparatedByPlaneOf(*ta, b, *tb, d) && !SeparatedByPlaneOf(*tb, a, *ta, d);
 }
 
-void InstallCollisionHooks(double contact_breaking_threshold) {
+void InstallCollisionHooks(double contact_breaking_threshold, double deactivation_time) {
   gContactBreakingThreshold = contact_breaking_threshold;
+  gDeactivationTime = deactivation_time;
   gCompoundChildShapePairCallback = &ChildPairFilter;
   gCompoundCompoundChildShapePairCallback = &ChildPairFilter;
   gContactAddedCallback = &OnContactAdded;

@@ -11,8 +11,9 @@
 
 namespace lama::physics {
 
-// Sets gContactBreakingThreshold (Bullet units) and installs the culling and friction hooks.
-void InstallCollisionHooks(double contact_breaking_threshold);
+// Sets gContactBreakingThreshold (Bullet units) and gDeactivationTime (s), and installs the
+// culling and friction hooks.
+void InstallCollisionHooks(double contact_breaking_threshold, double deactivation_time);
 
 // Culling: false when a plane of one shape separates the other by more than the cull distance.
 // Exposed for tests.

@@ -353,48 +353,78 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
   return out;
 }
 
-PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
-                           const Eigen::Vector3d& p_C) {
-  PieceFeature result{piece.component, FeatureKind::kCenter};
-  const Primitive& prim = part.component(piece.component).primitive;
-  if (piece.shape == PieceShape::kCylinder) {
-    const double side = prim.radius - p_C.head<2>().norm();
-    const double top = prim.length / 2 - p_C.z();
-    const double bottom = prim.length / 2 + p_C.z();
-    result.feature = side <= std::min(top, bottom)
-                         ? FeatureKind::kSide
-                         : (top <= bottom ? FeatureKind::kTop : FeatureKind::kBottom);
-    return result;
-  }
-  if (piece.shape == PieceShape::kBox) {
-    const Eigen::Vector3d h = prim.size / 2;
-    int axis = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a) {
-      const double d = h[a] - std::abs(p_C[a]);
-      if (d < best) {
-        best = d;
-        axis = a;
-      }
+namespace {
+
+// Picks, among candidates (distance to the point, outward normal, value), those within
+// `tolerance` of the nearest, the one whose normal best matches `normal`.
+template <typename T>
+struct Candidate {
+  double distance;
+  Eigen::Vector3d normal;
+  T value;
+};
+
+template <typename T>
+T Choose(const std::vector<Candidate<T>>& c, const Eigen::Vector3d& normal, double tolerance) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Candidate<T>& x : c) nearest = std::min(nearest, x.distance);
+  const Candidate<T>* best = nullptr;
+  double best_dot = -2.0;
+  for (const Candidate<T>& x : c) {
+    if (x.distance > nearest + tolerance) continue;
+    const double dot = x.normal.dot(normal);
+    if (dot > best_dot) {
+      best_dot = dot;
+      best = &x;
     }
-    const bool pos = p_C[axis] >= 0;
-    const FeatureKind kinds[3][2] = {{FeatureKind::kBack, FeatureKind::kFront},
-                                     {FeatureKind::kRight, FeatureKind::kLeft},
-                                     {FeatureKind::kBottom, FeatureKind::kTop}};
-    result.feature = kinds[axis][pos ? 1 : 0];
-    return result;
   }
-  double best = std::numeric_limits<double>::infinity();
+  return best->value;
+}
+
+}  // namespace
+
+FeatureKind ClassifyBoxPoint(const Eigen::Vector3d& half, const Eigen::Vector3d& p_B,
+                             const Eigen::Vector3d& normal_B, double tolerance) {
+  static const FeatureKind kinds[3][2] = {{FeatureKind::kBack, FeatureKind::kFront},
+                                          {FeatureKind::kRight, FeatureKind::kLeft},
+                                          {FeatureKind::kBottom, FeatureKind::kTop}};
+  std::vector<Candidate<FeatureKind>> c;
+  for (int a = 0; a < 3; ++a) {
+    for (int s = 0; s < 2; ++s) {
+      const double sign = s == 0 ? -1.0 : 1.0;
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      n[a] = sign;
+      c.push_back({std::abs(half[a] - sign * p_B[a]), n, kinds[a][s]});
+    }
+  }
+  return Choose(c, normal_B, tolerance);
+}
+
+PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
+                           const Eigen::Vector3d& p_C, const Eigen::Vector3d& normal_C,
+                           double tolerance) {
+  const Primitive& prim = part.component(piece.component).primitive;
+  if (piece.shape == PieceShape::kBox) {
+    return {piece.component, ClassifyBoxPoint(prim.size / 2, p_C, normal_C, tolerance)};
+  }
+  if (piece.shape == PieceShape::kCylinder) {
+    const double rho = p_C.head<2>().norm();
+    const Eigen::Vector3d radial =
+        rho > 0 ? Eigen::Vector3d(p_C.x() / rho, p_C.y() / rho, 0) : Eigen::Vector3d::UnitX();
+    const std::vector<Candidate<FeatureKind>> c = {
+        {std::abs(prim.radius - rho), radial, FeatureKind::kSide},
+        {std::abs(prim.length / 2 - p_C.z()), Eigen::Vector3d::UnitZ(), FeatureKind::kTop},
+        {std::abs(prim.length / 2 + p_C.z()), -Eigen::Vector3d::UnitZ(), FeatureKind::kBottom}};
+    return {piece.component, Choose(c, normal_C, tolerance)};
+  }
+  std::vector<Candidate<PieceFeature>> c;
   for (const PieceFace& f : piece.faces) {
     if (f.origin.kind == FaceOrigin::Kind::kInternal) continue;
-    const double d = std::abs(f.offset - f.normal_C.dot(p_C));
-    if (d < best) {
-      best = d;
-      result.component = f.origin.component;
-      result.feature = f.origin.feature;
-    }
+    c.push_back({std::abs(f.offset - f.normal_C.dot(p_C)), f.normal_C,
+                 PieceFeature{f.origin.component, f.origin.feature}});
   }
-  return result;
+  if (c.empty()) return {piece.component, FeatureKind::kCenter};
+  return Choose(c, normal_C, tolerance);
 }
 
 }  // namespace lama::physics

@@ -82,12 +82,20 @@ double TightestClearance(const SceneModel& scene, double hole_radius);
 std::vector<int> ChooseSides(const SceneModel& scene, const Part& part, double clearance_fraction,
                              double outer_corner_gap);
 
-// The feature a point on a piece lies on: the nearest of the piece's surfaces (host or hole).
+// The feature a contact on a piece lies on: among the piece's surfaces (host or hole) that pass
+// within `tolerance` of the nearest one to the point, the one whose outward normal best matches the
+// contact's (`normal_C`: unit, pointing out of the piece towards what it touches). At an edge - a
+// pin on a hole's mouth - the normal decides between the hole's side and the host's end.
 struct PieceFeature {
   int component = -1;
   FeatureKind feature = FeatureKind::kCenter;
 };
 PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
-                           const Eigen::Vector3d& p_C);
+                           const Eigen::Vector3d& p_C, const Eigen::Vector3d& normal_C,
+                           double tolerance = 2e-4);
+
+// The same for a box of half extents `half` (its six faces).
+FeatureKind ClassifyBoxPoint(const Eigen::Vector3d& half, const Eigen::Vector3d& p_B,
+                             const Eigen::Vector3d& normal_B, double tolerance = 2e-4);
 
 }  // namespace lama::physics

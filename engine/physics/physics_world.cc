@@ -38,6 +38,7 @@ struct Body {
   btVector3 inertia{0, 0, 0};                     // true principal inertia (kg mm^2)
   double inertia_scale = 1.0;
   bool gravity = true;
+  bool may_sleep = true;
 };
 
 struct Joint {
@@ -62,28 +63,6 @@ void PrincipalAxes(const Eigen::Matrix3d& I, Eigen::Matrix3d* R, Eigen::Vector3d
   *moments = es.eigenvalues();
 }
 
-// The feature of a box's face nearest a point of the box frame.
-FeatureKind NearestBoxFace(const Eigen::Vector3d& half, const Eigen::Vector3d& p) {
-  int axis = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    const double d = half[a] - std::abs(p[a]);
-    if (d < best) {
-      best = d;
-      axis = a;
-    }
-  }
-  const bool pos = p[axis] >= 0;
-  switch (axis) {
-    case 0:
-      return pos ? FeatureKind::kFront : FeatureKind::kBack;
-    case 1:
-      return pos ? FeatureKind::kLeft : FeatureKind::kRight;
-    default:
-      return pos ? FeatureKind::kTop : FeatureKind::kBottom;
-  }
-}
-
 }  // namespace
 
 struct PhysicsWorld::Impl {
@@ -98,9 +77,9 @@ struct PhysicsWorld::Impl {
     cs.cull_distance = ws.contact_threshold_in * kInch;
     cs.exact_threshold = ws.exact_contact_threshold_in * kInch;
     cs.exact_enabled = ws.exact_pin_in_hole;
-    cs.exact_edge_tolerance = ws.margin_in * kInch;
+    cs.exact_edge_tolerance = 2.0 * ws.margin_in * kInch;
     cs.time_step = ws.time_step_s;
-    InstallCollisionHooks(ws.contact_threshold_in * kInch);
+    InstallCollisionHooks(ws.contact_threshold_in * kInch, ws.sleep_after_s);
     // Absolute contact threshold: Bullet's default scales it with each shape's size, which for a
     // rod 1.2 in long would be 30 times the clearance.
     dispatcher.setDispatcherFlags(0);
@@ -223,12 +202,37 @@ struct PhysicsWorld::Impl {
     if (b.kind == BodyKind::kStatic) flags |= btCollisionObject::CF_STATIC_OBJECT;
     b.rb->setCollisionFlags(flags);
     b.rb->setFlags(b.rb->getFlags() | BT_DISABLE_WORLD_GRAVITY);
-    b.rb->setActivationState(DISABLE_DEACTIVATION);
+    b.rb->setSleepingThresholds(settings.sleep_speed_in_s * kInch, settings.sleep_turn_rad_s);
+    SetActivation(b);
     b.mass = mass;
     b.inertia = inertia;
     for (auto& t : b.tags) t->object = b.rb.get();
     world.addRigidBody(b.rb.get());
     ApplyGravity(b);
+  }
+
+  // Parts may sleep; box bodies (the hand, the jaws) and kinematic bodies never do.
+  void SetActivation(Body& b) {
+    if (b.part >= 0 && b.kind == BodyKind::kDynamic && b.may_sleep) {
+      b.rb->forceActivationState(ACTIVE_TAG);
+      b.rb->activate(true);
+    } else {
+      b.rb->forceActivationState(DISABLE_DEACTIVATION);
+    }
+  }
+
+  // Wakes the dynamic bodies touching `b` (Bullet does not wake what rests on a moving kinematic
+  // body).
+  void WakeNeighbours(const Body& b) {
+    for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+      const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      if (m->getNumContacts() == 0) continue;
+      const btCollisionObject* other = nullptr;
+      if (m->getBody0() == b.rb.get()) other = m->getBody1();
+      if (m->getBody1() == b.rb.get()) other = m->getBody0();
+      if (other != nullptr && !other->isStaticOrKinematicObject())
+        const_cast<btCollisionObject*>(other)->activate(true);
+    }
   }
 
   void ApplyGravity(Body& b) {
@@ -258,7 +262,8 @@ struct PhysicsWorld::Impl {
       world.getPairCache()->removeOverlappingPair(pa, pb, &dispatcher);
   }
 
-  SurfaceId Surface(int body_id, int child, const btVector3& p_W) const {
+  // `n_W`: the contact's normal pointing out of this body.
+  SurfaceId Surface(int body_id, int child, const btVector3& p_W, const btVector3& n_W) const {
     SurfaceId s;
     s.body = body_id;
     const Body& b = body(body_id);
@@ -266,14 +271,15 @@ struct PhysicsWorld::Impl {
     const btTransform X_WS =
         b.rb->getWorldTransform() * b.tags[static_cast<std::size_t>(child)]->X_BS;
     const Eigen::Vector3d p_S = FromBtPoint(X_WS.invXform(p_W));
+    const Eigen::Vector3d n_S = FromBtDirection(X_WS.getBasis().transpose() * n_W);
     if (b.part >= 0) {
       const CollisionPiece& piece = b.pieces[static_cast<std::size_t>(child)];
-      const PieceFeature f = ClassifyPoint(scene.part(b.part), piece, p_S);
+      const PieceFeature f = ClassifyPoint(scene.part(b.part), piece, p_S, n_S);
       s.component = f.component;
       s.feature = f.feature;
     } else {
       s.component = child;
-      s.feature = NearestBoxFace(b.boxes[static_cast<std::size_t>(child)].size / 2, p_S);
+      s.feature = ClassifyBoxPoint(b.boxes[static_cast<std::size_t>(child)].size / 2, p_S, n_S);
     }
     return s;
   }
@@ -289,8 +295,8 @@ struct PhysicsWorld::Impl {
         const btManifoldPoint& cp = m->getContactPoint(j);
         if (cp.getDistance() > m->getContactProcessingThreshold()) continue;  // not solved
         Contact c;
-        c.a = Surface(id0, cp.m_index0, cp.getPositionWorldOnA());
-        c.b = Surface(id1, cp.m_index1, cp.getPositionWorldOnB());
+        c.a = Surface(id0, cp.m_index0, cp.getPositionWorldOnA(), -cp.m_normalWorldOnB);
+        c.b = Surface(id1, cp.m_index1, cp.getPositionWorldOnB(), cp.m_normalWorldOnB);
         c.point_T = FromBtPoint(cp.getPositionWorldOnB());
         c.normal_T = FromBtDirection(cp.m_normalWorldOnB);
         c.distance_in = cp.getDistance() / kInch;
@@ -392,8 +398,15 @@ BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
       }
       for (const PieceFace& f : piece.faces) {
         planes.push_back(HalfSpace{f.normal_C, f.offset - margin, -1});
-        normals.push_back(ToBtDirection(f.normal_C));
-        offsets.push_back(f.offset * kInch);
+      }
+      // Culling planes: the hole faces first, which alone separate the piece from a pin inside
+      // the hole; then the outer surfaces.
+      for (int pass = 0; pass < 2; ++pass) {
+        for (const PieceFace& f : piece.faces) {
+          if ((f.origin.kind == FaceOrigin::Kind::kHole) != (pass == 0)) continue;
+          normals.push_back(ToBtDirection(f.normal_C));
+          offsets.push_back(f.offset * kInch);
+        }
       }
       const ConvexPolyhedron shrunk = FromHalfSpaces(planes, lo - Eigen::Vector3d::Constant(1),
                                                      hi + Eigen::Vector3d::Constant(1));
@@ -461,7 +474,10 @@ Eigen::Vector3d PhysicsWorld::AngularVelocity(BodyId id) const {
 void PhysicsWorld::SetPose(BodyId id, const RigidTransform& X_TR) {
   Body& b = impl_->body(id);
   const btTransform X_TB = ToBt(X_TR) * b.X_RB;
+  if (b.kind == BodyKind::kKinematic && !(X_TB == b.rb->getWorldTransform()))
+    impl_->WakeNeighbours(b);
   b.rb->setWorldTransform(X_TB);
+  if (b.kind == BodyKind::kDynamic) b.rb->activate(true);
   if (b.kind != BodyKind::kKinematic) {
     b.rb->setInterpolationWorldTransform(X_TB);
     b.rb->setLinearVelocity(btVector3(0, 0, 0));
@@ -485,8 +501,9 @@ void PhysicsWorld::SetKind(BodyId id, BodyKind kind) {
   b.rb->setInterpolationWorldTransform(b.rb->getWorldTransform());
   w.ApplyMass(b);
   w.world.addRigidBody(b.rb.get());
-  b.rb->setActivationState(DISABLE_DEACTIVATION);
+  w.SetActivation(b);
   w.ApplyGravity(b);
+  w.WakeNeighbours(b);
 }
 
 void PhysicsWorld::SetInertiaScale(BodyId id, double scale) {
@@ -502,6 +519,16 @@ void PhysicsWorld::SetGravityEnabled(BodyId id, bool enabled) {
   impl_->ApplyGravity(b);
 }
 
+void PhysicsWorld::SetSleepAllowed(BodyId id, bool allowed) {
+  Body& b = impl_->body(id);
+  b.may_sleep = allowed;
+  impl_->SetActivation(b);
+}
+
+bool PhysicsWorld::asleep(BodyId id) const {
+  return impl_->body(id).rb->getActivationState() == ISLAND_SLEEPING;
+}
+
 void PhysicsWorld::SetRotationAxes(BodyId id, bool x, bool y, bool z) {
   impl_->body(id).rb->setAngularFactor(btVector3(x ? 1 : 0, y ? 1 : 0, z ? 1 : 0));
 }
@@ -514,6 +541,7 @@ void PhysicsWorld::SetBoxPose(BodyId id, int box, const RigidTransform& X_RB) {
   b.tags[static_cast<std::size_t>(box)]->X_BS = X_BS;
   b.compound->updateChildTransform(box, X_BS, true);
   impl_->world.updateSingleAabb(b.rb.get());
+  impl_->WakeNeighbours(b);
 }
 
 void PhysicsWorld::SetCollisionEnabled(BodyId a, BodyId b, bool enabled) {
@@ -631,8 +659,10 @@ std::vector<Contact> PhysicsWorld::ContactsBetween(BodyId a, BodyId b) const {
     btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int i0,
                              const btCollisionObjectWrapper* w1, int, int i1) override {
       Contact c;
-      c.a = w->Surface(w0->getCollisionObject()->getUserIndex(), i0, cp.getPositionWorldOnA());
-      c.b = w->Surface(w1->getCollisionObject()->getUserIndex(), i1, cp.getPositionWorldOnB());
+      c.a = w->Surface(w0->getCollisionObject()->getUserIndex(), i0, cp.getPositionWorldOnA(),
+                       -cp.m_normalWorldOnB);
+      c.b = w->Surface(w1->getCollisionObject()->getUserIndex(), i1, cp.getPositionWorldOnB(),
+                       cp.m_normalWorldOnB);
       c.point_T = FromBtPoint(cp.getPositionWorldOnB());
       c.normal_T = FromBtDirection(cp.m_normalWorldOnB);
       c.distance_in = cp.getDistance() / kInch;

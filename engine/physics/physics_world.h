@@ -112,6 +112,9 @@ class PhysicsWorld {
   void SetInertiaScale(BodyId body, double scale);
   double mass_kg(BodyId body) const;  // true mass
   void SetGravityEnabled(BodyId body, bool enabled);
+  // Whether a part may sleep when at rest (WorldSettings::sleep_after_s); true by default.
+  void SetSleepAllowed(BodyId body, bool allowed);
+  bool asleep(BodyId body) const;
   // Which rotations a dynamic body may make, about T's axes.
   void SetRotationAxes(BodyId body, bool x, bool y, bool z);
   // Moves one box of a box body within it (the fingers as the grip opens).

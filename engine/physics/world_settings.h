@@ -35,6 +35,12 @@ struct WorldSettings {
   // Error reduction of joints (grips).
   double joint_erp = 0.5;
   double gravity_in_s2 = 386.0886;  // 9.80665 m/s^2
+  // Parts at rest sleep (Bullet's deactivation) after this long below the speeds that follow, and
+  // wake when something active touches them or the world changes around them. A piston standing on
+  // the table then costs nothing; awake, its 500 pieces are culled against the table every step.
+  double sleep_after_s = 0.25;
+  double sleep_speed_in_s = 0.001;  // in/s
+  double sleep_turn_rad_s = 0.01;   // rad/s
 };
 
 }  // namespace lama::physics

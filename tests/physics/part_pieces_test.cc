@@ -154,16 +154,31 @@ TEST(DecomposeTest, ClassifiesContactsOnPieces) {
     const PieceFace& f = p.faces[static_cast<std::size_t>(p.hole_faces[0])];
     const Eigen::Vector3d radial = -f.normal_C;  // from the axis into the material
     const Eigen::Vector3d on_hole = radial * 0.081;
-    const PieceFeature a = ClassifyPoint(rod, p, on_hole);
+    const PieceFeature a = ClassifyPoint(rod, p, on_hole, -radial);
     EXPECT_EQ(a.component, hole);
     EXPECT_EQ(a.feature, FeatureKind::kSide);
-    const PieceFeature b = ClassifyPoint(rod, p, radial * 0.11 + Eigen::Vector3d(0, 0, 0.08));
+    const PieceFeature b = ClassifyPoint(rod, p, radial * 0.11 + Eigen::Vector3d(0, 0, 0.08),
+                                         Eigen::Vector3d::UnitZ());
     EXPECT_EQ(b.component, host);
     EXPECT_EQ(b.feature, FeatureKind::kTop);
-    const PieceFeature c = ClassifyPoint(rod, p, radial * 0.134);
+    const PieceFeature c = ClassifyPoint(rod, p, radial * 0.134, radial);
     EXPECT_EQ(c.component, host);
     EXPECT_EQ(c.feature, FeatureKind::kSide);
+    // On the hole's mouth (the edge with the end face) the normal decides.
+    const Eigen::Vector3d mouth = radial * 0.081 + Eigen::Vector3d(0, 0, 0.08);
+    EXPECT_EQ(ClassifyPoint(rod, p, mouth, -radial).component, hole);
+    EXPECT_EQ(ClassifyPoint(rod, p, mouth, Eigen::Vector3d::UnitZ()).feature, FeatureKind::kTop);
   }
+}
+
+TEST(DecomposeTest, ClassifiesBoxCornersByTheNormal) {
+  const Eigen::Vector3d half(0.25, 0.2, 0.15);
+  const Eigen::Vector3d corner(0.25, -0.2, -0.15);
+  EXPECT_EQ(ClassifyBoxPoint(half, corner, -Eigen::Vector3d::UnitZ()), FeatureKind::kBottom);
+  EXPECT_EQ(ClassifyBoxPoint(half, corner, Eigen::Vector3d::UnitX()), FeatureKind::kFront);
+  EXPECT_EQ(ClassifyBoxPoint(half, corner, -Eigen::Vector3d::UnitY()), FeatureKind::kRight);
+  EXPECT_EQ(ClassifyBoxPoint(half, Eigen::Vector3d(0, 0, 0.14), Eigen::Vector3d::UnitX()),
+            FeatureKind::kTop);  // far from the other faces: the nearest wins
 }
 
 }  // namespace

@@ -1,0 +1,201 @@
+// The Bullet world: resting contact and its force, the exact pin-in-hole contact against Bullet's
+// GJK, friction-limited grips, contact names, determinism.
+
+#include "engine/physics/physics_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "engine/common/units.h"
+#include "engine/model/loader.h"
+
+namespace lama::physics {
+namespace {
+
+const char* kScene = R"(
+lama: scene
+units: in
+materials:
+  steel: {density: 7.85}
+friction: {default: 0.3}
+parts:
+  - name: BLOCK
+    material: steel
+    components:
+      - {name: BOX, type: cuboid, size: [0.5, 0.4, 0.3]}
+  - name: RING
+    material: steel
+    components:
+      - {name: BODY, type: cylinder, radius: 0.134, length: 0.16}
+      - {name: HOLE, type: cylinder-hole, radius: 0.081, length: 0.16, link: {to: BODY}}
+  - name: PIN
+    material: steel
+    components:
+      - {name: PIN, type: cylinder, radius: 0.0805, length: 0.55}
+workcell:
+  table: {size: [12, 12, 1], material: steel}
+)";
+
+const SceneModel& Scene() {
+  static const SceneModel s = LoadSceneText(kScene, "inline.yaml");
+  return s;
+}
+
+BodyId AddTable(PhysicsWorld* w) {
+  BoxBodySpec t;
+  t.name = "TABLE";
+  t.boxes.push_back({"TABLE", Scene().table.size, Scene().table.X_T_box(), "steel"});
+  return w->AddBoxes(t);
+}
+
+void StepFor(PhysicsWorld* w, double seconds) {
+  const long n = std::lround(seconds / w->settings().time_step_s);
+  for (long i = 0; i < n; ++i) w->Step();
+}
+
+TEST(PhysicsWorldTest, BlockRestsOnTheTableWithItsWeight) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  const BodyId table = AddTable(&w);
+  const BodyId block =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.151)));
+  StepFor(&w, 0.3);
+  EXPECT_NEAR(w.Pose(block).translation().z(), 0.15, 1e-4);
+  double normal = 0;
+  bool named = false;
+  for (const Contact& c : w.contacts()) {
+    const bool pair =
+        (c.a.body == block && c.b.body == table) || (c.a.body == table && c.b.body == block);
+    if (!pair) continue;
+    normal += c.normal_impulse_ns / w.settings().time_step_s;
+    const SurfaceId& mine = c.a.body == block ? c.a : c.b;
+    const SurfaceId& other = c.a.body == block ? c.b : c.a;
+    named =
+        named || (w.SurfaceName(mine) == "BLOCK/BOX/BOTTOM" && w.SurfaceName(other) == "TABLE/TOP");
+  }
+  EXPECT_TRUE(named);
+  const double weight = w.mass_kg(block) * 9.80665;
+  EXPECT_NEAR(normal, weight, 0.03 * weight);
+}
+
+// The ring hangs on a kinematic pin through its hole: it drops by the clearance, touching the
+// hole's face at the top. The exact contact and Bullet's GJK agree.
+double RingDrop(bool exact, long* exact_pairs, long* gjk_pairs, std::string* names) {
+  WorldSettings ws;
+  ws.exact_pin_in_hole = exact;
+  PhysicsWorld w(Scene(), ws);
+  AddTable(&w);
+  const RigidTransform along_x = RigidTransform::FromAnglesOffset({0, kPi / 2, 0}, {0, 0, 1.0});
+  const BodyId pin = w.AddPart(Scene().FindPart("PIN"), along_x);
+  w.SetKind(pin, BodyKind::kKinematic);
+  const BodyId ring = w.AddPart(Scene().FindPart("RING"), along_x);
+  StepFor(&w, 0.2);
+  *exact_pairs = w.stats().exact_pairs;
+  *gjk_pairs = w.stats().gjk_pairs;
+  for (const Contact& c : w.contacts()) {
+    if (c.normal_impulse_ns > 0 && (c.a.body == ring || c.b.body == ring))
+      *names = w.SurfaceName(c.a) + " " + w.SurfaceName(c.b);
+  }
+  return w.Pose(ring).translation().z() - 1.0;
+}
+
+TEST(PhysicsWorldTest, RingHangsOnAPinByTheClearance) {
+  long exact = 0;
+  long gjk = 0;
+  std::string names;
+  const double drop = RingDrop(true, &exact, &gjk, &names);
+  EXPECT_NEAR(drop, -0.0005, 2e-5);
+  EXPECT_GT(exact, 0);
+  EXPECT_LT(gjk, exact / 10);  // GJK only while the falling ring's first impact penetrates
+  EXPECT_TRUE(names == "RING/HOLE/SIDE PIN/PIN/SIDE" || names == "PIN/PIN/SIDE RING/HOLE/SIDE")
+      << names;
+  long exact2 = 0;
+  long gjk2 = 0;
+  const double drop2 = RingDrop(false, &exact2, &gjk2, &names);
+  EXPECT_EQ(exact2, 0);
+  EXPECT_NEAR(drop2, drop, 2e-5);  // Bullet's GJK on the same pieces agrees
+}
+
+TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  // The tightest fit in the scene is the pin in the ring: 0.0005 in; corners within a tenth.
+  const BodyId ring = w.AddPart(Scene().FindPart("RING"), RigidTransform());
+  const int n = w.piece_count(ring);
+  EXPECT_LE(0.081 * (1 / std::cos(kPi / n) - 1), 0.1 * 0.0005);
+  EXPECT_EQ(w.piece_count(w.AddPart(Scene().FindPart("PIN"), RigidTransform())), 1);
+}
+
+// A block held by a kinematic holder: friction holds its weight when the limit is above it and
+// lets it slide when below.
+double GripSlip(double limit_n, GripState* state) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  BoxBodySpec holder;
+  holder.name = "HAND";
+  holder.kind = BodyKind::kKinematic;
+  holder.X_TR = RigidTransform(Eigen::Vector3d(0, 0, 1.0));
+  holder.boxes.push_back({"FINGER", Eigen::Vector3d(0.1, 0.3, 0.3),
+                          RigidTransform(Eigen::Vector3d(0.3, 0, 0)), "steel"});
+  const BodyId h = w.AddBoxes(holder);
+  const BodyId block =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
+  w.SetCollisionEnabled(h, block, false);
+  const JointId grip =
+      w.AddGrip(h, block, RigidTransform(Eigen::Vector3d(0, 0, 1.0)), {limit_n, 1.0});
+  StepFor(&w, 0.1);
+  *state = w.Grip(grip);
+  return w.Pose(block).translation().z() - 1.0;
+}
+
+TEST(PhysicsWorldTest, GripsSlipBeyondTheirFrictionLimit) {
+  const double weight = 0.5 * 0.4 * 0.3 * 16.387064 * 7.85e-3 * 9.80665;  // N
+  GripState held;
+  EXPECT_NEAR(GripSlip(4 * weight, &held), 0.0, 1e-5);
+  EXPECT_FALSE(held.slipping);
+  EXPECT_NEAR(held.force_on_held_T.z(), weight, 0.02 * weight);
+  GripState slips;
+  const double drop = GripSlip(0.5 * weight, &slips);
+  // Half its weight held: it falls with g/2 for 0.1 s, about 0.97 in.
+  EXPECT_LT(drop, -0.5);
+  EXPECT_TRUE(slips.slipping);
+  EXPECT_GT(slips.slip_in, 0.5);
+  EXPECT_NEAR(slips.force_on_held_T.z(), 0.5 * weight, 0.02 * weight);
+}
+
+TEST(PhysicsWorldTest, SameInputsGiveBitIdenticalTrajectories) {
+  auto run = [] {
+    PhysicsWorld w(Scene(), WorldSettings{});
+    AddTable(&w);
+    const BodyId block = w.AddPart(Scene().FindPart("BLOCK"),
+                                   RigidTransform::FromAnglesOffset({0.1, 0.2, 0.3}, {0, 0, 0.5}));
+    std::vector<double> out;
+    for (int i = 0; i < 400; ++i) {
+      w.ApplyForce(block, Eigen::Vector3d(0.01 * std::sin(i * 0.1), 0, 0));
+      w.Step();
+      const RigidTransform X = w.Pose(block);
+      out.insert(out.end(), X.translation().data(), X.translation().data() + 3);
+    }
+    return out;
+  };
+  const std::vector<double> a = run();
+  const std::vector<double> b = run();
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(double)), 0);
+}
+
+TEST(PhysicsWorldTest, KinematicBodiesMoveWhereTheyAreSet) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  const BodyId block =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 2)));
+  w.SetKind(block, BodyKind::kKinematic);
+  const RigidTransform X = RigidTransform::FromAnglesOffset({0, 0, 0.5}, {1, 2, 3});
+  w.SetPose(block, X);
+  w.Step();
+  EXPECT_TRUE(w.Pose(block).IsApprox(X, 1e-12));
+  w.SetKind(block, BodyKind::kDynamic);
+  StepFor(&w, 0.05);
+  EXPECT_LT(w.Pose(block).translation().z(), 3.0);  // falls once dynamic again
+}
+
+}  // namespace
+}  // namespace lama::physics
