@@ -19,6 +19,9 @@ lama_library(lama_goal SOURCES constraints/goal.cc DEPS lama_model fmt::fmt)
 # The Bullet world (issue #3): the only module that includes Bullet (double precision).
 lama_library(lama_physics
   SOURCES physics/convex_polyhedron.cc physics/part_pieces.cc physics/collision_hooks.cc
-          physics/cylinder_face_collision.cc physics/grip_constraint.cc physics/physics_world.cc
+          physics/cylinder_face_collision.cc physics/grip_constraint.cc physics/grown_shapes.cc
+          physics/physics_world.cc
   DEPS lama_model
   PRIVATE_DEPS PkgConfig::BULLET64)
+set_source_files_properties(physics/grown_shapes.cc PROPERTIES COMPILE_OPTIONS
+  "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")

@@ -201,15 +201,29 @@ CheckResult CheckTightFit(const Scenario& rod_on_pin, const PhysicsCheckOptions&
   }
   LAMA_CHECK(std::isfinite(full));
   const double push = Param(robot->model(), "inserting-force");
-  // PUSH-INTO (Fig 5.3): along x with the force as the goal, y and z servoed to zero force.
-  MotionRequest m = MoveAxis(Axis::kX, robot->ReadAxes()[I(Axis::kX)] - full - 0.05,
+  const double detect = Param(robot->model(), "detect-contact");
+  // Onto the pin by a quarter of the hole's length, guarded (the peg-in-hole's first part, Fig
+  // 5.3) ...
+  const double face = ComponentBox(held, fit.host, X_TR0).lo.x();
+  const double tip = ComponentBox(scene.part(fit.peg_part), fit.peg,
+                                  robot->PartPoses()[static_cast<std::size_t>(fit.peg_part)])
+                         .hi.x();
+  const double entry = face - tip + 0.25 * held.component(fit.hole).primitive.length;
+  const MotionResult enter = Stepping(&r, [&] {
+    return robot->Move(MoveAxis(Axis::kX, robot->ReadAxes()[I(Axis::kX)] - entry,
+                                Test(ForceChannel::kX, ForceCondition::Op::kLess, -detect)));
+  });
+  // ... then PUSH-INTO: along x with the force as the goal, y and z servoed to zero force.
+  MotionRequest m = MoveAxis(Axis::kX, robot->ReadAxes()[I(Axis::kX)] - (full - entry) - 0.05,
                              Test(ForceChannel::kX, ForceCondition::Op::kLess, -push));
   m.servos = {{Axis::kY, 0.0}, {Axis::kZ, 0.0}};
   const MotionResult res = Stepping(&r, [&] { return robot->Move(m); });
   const RigidTransform X_TR1 = robot->PartPoses()[static_cast<std::size_t>(fit.hole_part)];
   const double depth = X_TR0.translation().x() - X_TR1.translation().x();
   const double error = std::abs(depth - full);
-  r.pass = res.termination == Termination::kForce && error <= 0.002;
+  r.pass = enter.termination == Termination::kPosition && res.termination == Termination::kForce &&
+           error <= 0.002;
+  r.labels.push_back({"entry_termination", ToString(enter.termination)});
   Figure(&r, "clearance_in", fit.clearance);
   Figure(&r, "depth_in", depth);
   Figure(&r, "full_engagement_in", full);
@@ -219,9 +233,9 @@ CheckResult CheckTightFit(const Scenario& rod_on_pin, const PhysicsCheckOptions&
   Figure(&r, "duration_s", res.end_time_s - res.start_time_s);
   r.labels.push_back({"termination", ToString(res.termination)});
   r.summary = fmt::format(
-      "depth {:.4f} in of {:.4f} in full engagement (error {:.5f} in, limit "
-      "0.002), ended by {}",
-      depth, full, error, ToString(res.termination));
+      "entered by {}; pushed in to depth {:.4f} in of {:.4f} in full engagement (error {:.5f} in, "
+      "limit 0.002), ended by {}",
+      ToString(enter.termination), depth, full, error, ToString(res.termination));
   r.sim_s = robot->TimeSeconds();
   r.wall_s = Seconds(t0);
   return r;
@@ -366,8 +380,9 @@ CheckResult CheckOverforce(const Scenario& rod_on_pin, const PhysicsCheckOptions
 
 namespace {
 
-// A block on the table beside the held part's small end: at `gap` from it along `direction`
-// (+-x or +-y), its top below the small end's centre plus 0.6 of its radius (clear of the bar).
+// A block on the table by the held part's small end, at `gap` from it along `direction` (+-x, +-y
+// or -z). Beside it, its top is below the small end's centre plus 0.6 of its radius (clear of the
+// bar above); under it, its top is `gap` below the small end.
 Scenario WithBlock(const Scenario& s, const Eigen::Vector3d& hand, const Eigen::Vector3d& direction,
                    double gap) {
   Scenario out = HandOverTable(s, hand);
@@ -380,16 +395,22 @@ Scenario WithBlock(const Scenario& s, const Eigen::Vector3d& hand, const Eigen::
   const Box3 end = ComponentBox(held, fit.host, X_TP);
   const Eigen::Vector3d center = (end.lo + end.hi) / 2;
   const double radius = held.component(fit.host).primitive.radius;
-  const double top = center.z() + 0.6 * radius;
   Fixture block;
   block.name = "BLOCK";
   block.material = s.scene.table.material;
-  block.size = Eigen::Vector3d(0.3, 0.3, top);
-  const int axis = std::abs(direction.x()) > 0.5 ? 0 : 1;
-  Eigen::Vector3d c(center.x(), center.y(), top / 2);
-  const double face = direction[axis] > 0 ? end.hi[axis] + gap : end.lo[axis] - gap;
-  c[axis] = face + direction[axis] * block.size[axis] / 2;
-  block.X_TF = RigidTransform(c);
+  if (direction.z() < -0.5) {
+    const double top = end.lo.z() - gap;
+    block.size = Eigen::Vector3d(0.3, 0.3, top);
+    block.X_TF = RigidTransform(Eigen::Vector3d(center.x(), center.y(), top / 2));
+  } else {
+    const double top = center.z() + 0.6 * radius;
+    block.size = Eigen::Vector3d(0.3, 0.3, top);
+    const int axis = std::abs(direction.x()) > 0.5 ? 0 : 1;
+    Eigen::Vector3d c(center.x(), center.y(), top / 2);
+    const double face = direction[axis] > 0 ? end.hi[axis] + gap : end.lo[axis] - gap;
+    c[axis] = face + direction[axis] * block.size[axis] / 2;
+    block.X_TF = RigidTransform(c);
+  }
   out.scene.fixtures.push_back(block);
   return out;
 }
@@ -401,12 +422,12 @@ CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOpti
   CheckResult r;
   r.name = "force_reading";
   const Scenario s =
-      WithBlock(rod_on_pin, Eigen::Vector3d(-1.0, -0.5, 1.5), -Eigen::Vector3d::UnitX(), 0.05);
+      WithBlock(rod_on_pin, Eigen::Vector3d(-1.0, -0.5, 1.5), -Eigen::Vector3d::UnitZ(), 0.05);
   auto robot = MakeSimulatedLittleRobot(s, Exact(options));
   const double push = Param(robot->model(), "inserting-force");
-  // Push the small end against the block with a force servo on x until nothing moves.
+  // Push the small end down on the block with a force servo on z until nothing moves.
   MotionRequest m;
-  m.servos = {{Axis::kX, -push}};
+  m.servos = {{Axis::kZ, -push}};
   const MotionResult res = Stepping(&r, [&] { return robot->Move(m); });
   // Average the readings and the true force on the block over the next 0.25 s.
   const int n = static_cast<int>(std::lround(0.25 / options.world.time_step_s));
@@ -419,29 +440,33 @@ CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOpti
   }
   for (int i = 0; i < n; ++i) {
     Stepping(&r, [&] { robot->Hold(dt); });
-    read += robot->ReadForces().x;
+    read += robot->ReadForces().z;
     for (const physics::Contact& c : robot->world().contacts()) {
       // The force on the block is minus the impulse on the other side.
-      if (c.b.body == block_body) truth += c.impulse_on_a_ns.x() / dt;
-      if (c.a.body == block_body) truth -= c.impulse_on_a_ns.x() / dt;
+      if (c.b.body == block_body) truth += c.impulse_on_a_ns.z() / dt;
+      if (c.a.body == block_body) truth -= c.impulse_on_a_ns.z() / dt;
     }
   }
   read /= n;
-  truth = -truth / n;  // what the hand pushes the block with
+  truth = -truth / n;  // the force on the block
   const double want = -push;
+  // The block carries the hand's push and the held part's weight.
+  const int held = robot->Grip().part;
+  const double weight = robot->scene().PartMass(held).mass_kg * 9.80665;
   const double read_error = std::abs(read - want) / push;
-  const double true_error = std::abs(truth - want) / push;
+  const double true_error = std::abs(truth - (want - weight)) / push;
   r.pass = read_error <= 0.05 && true_error <= 0.05;
   Figure(&r, "commanded_n", want);
   Figure(&r, "mean_reading_n", read);
   Figure(&r, "reading_error", read_error);
-  Figure(&r, "true_force_n", truth);
-  Figure(&r, "true_error", true_error);
+  Figure(&r, "part_weight_n", weight);
+  Figure(&r, "block_force_n", truth);
+  Figure(&r, "block_error", true_error);
   r.labels.push_back({"termination", ToString(res.termination)});
   r.summary = fmt::format(
-      "commanded {:.3f} N along x: read {:.4f} N ({:.2f}%), the block felt "
-      "{:.4f} N ({:.2f}%), limit 5%",
-      want, read, 100 * read_error, truth, 100 * true_error);
+      "commanded {:.3f} N along z: read {:.4f} N ({:.2f}%); the block felt {:.4f} N, the push and "
+      "the part's weight {:.4f} N within {:.2f}%; limit 5%",
+      want, read, 100 * read_error, truth, weight, 100 * true_error);
   r.sim_s = robot->TimeSeconds();
   r.wall_s = Seconds(t0);
   return r;

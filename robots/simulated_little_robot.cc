@@ -384,7 +384,8 @@ void SimulatedLittleRobot::GripPart(int part, double width) {
   world_->SetBoxCollisionEnabled(hand_, kFingerPlusBox, body, false);
   world_->SetBoxCollisionEnabled(hand_, kFingerMinusBox, body, false);
   const double mass = world_->mass_kg(body);
-  if (mass < options_.hand_mass_kg) world_->SetInertiaScale(body, options_.hand_mass_kg / mass);
+  if (options_.scale_held_inertia && mass < options_.hand_mass_kg)
+    world_->SetInertiaScale(body, options_.hand_mass_kg / mass);
   world_->SetSleepAllowed(body, false);
   // The grip frame: between the fingers, at the centre of the patch where the part meets the
   // fingers' faces; x is the closing direction.

@@ -70,6 +70,7 @@ struct SimulationOptions {
   // hand's inertia (its weight unchanged), which keeps the grip joint well conditioned. Inertial
   // forces on the wrist stay below the sensor's noise at the axes' accelerations.
   double hand_mass_kg = 0.1;
+  bool scale_held_inertia = true;  // false: a held part keeps its own inertia (for comparison)
   double hand_inertia_z_kg_in2 = 0.124;
   // The sensor's compliance: its natural frequency with the hand's mass, as a fraction of the
   // step rate (omega * dt); critically damped. 0.3 keeps the explicit spring stable and accurate.

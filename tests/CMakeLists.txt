@@ -31,7 +31,13 @@ lama_test(physics_test LABEL physics
 lama_test(physics_checks_test LABEL physics
   SOURCES physics/physics_checks_test.cc
   DEPS lama_physics_checks lama_model)
-lama_test(e2e_physics_check_test LABEL e2e LABELS physics
+# Every check runs (about 25 s under ASan): labelled slow alone, since lama_test's extra LABELS do
+# not reach ctest.
+lama_test(e2e_physics_check_test LABEL slow
   SOURCES e2e/physics_check_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_physics_check_test lama)
+lama_test(e2e_physics_check_input_test LABEL e2e
+  SOURCES e2e/physics_check_input_test.cc
+  DEPS lama_cli_runner)
+add_dependencies(e2e_physics_check_input_test lama)

@@ -1,29 +1,45 @@
 #include "engine/physics/collision_hooks.h"
 
+#include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCompoundCompoundCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
 #include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <algorithm>
 
 #include "engine/physics/shape_tag.h"
 
 namespace lama::physics {
 namespace {
 
-// True when one of `a`'s planes has all of `b` farther than `distance` outside it.
-bool SeparatedByPlaneOf(const ShapeTag& a, const btCollisionShape* b_shape, const ShapeTag& b,
-                        double distance) {
+// True when one of `a`'s planes has all of `b` outside it by more than the contact threshold plus
+// what b can close on that plane in a step and a half (its velocity relative to a along the plane's
+// normal, and both bodies' turning).
+bool SeparatedByPlaneOf(const ShapeTag& a, const btCollisionShape* b_shape, const ShapeTag& b) {
   if (a.plane_normals.empty() || !b_shape->isConvex()) return false;
+  const CollisionSettings& cs = *a.settings;
   const btConvexShape* b_convex = static_cast<const btConvexShape*>(b_shape);
   const btTransform X_WA = a.WorldTransform();
   const btTransform X_WB = b.WorldTransform();
   const btTransform X_AB = X_WA.inverseTimes(X_WB);
   const btMatrix3x3 R_BA = X_AB.getBasis().transpose();
+  const btRigidBody* ra = btRigidBody::upcast(a.object);
+  const btRigidBody* rb = btRigidBody::upcast(b.object);
+  btVector3 v_ab(0, 0, 0);  // b's velocity relative to a, in a's frame
+  double turning = 0.0;
+  if (ra != nullptr && rb != nullptr) {
+    v_ab = X_WA.getBasis().transpose() * (rb->getLinearVelocity() - ra->getLinearVelocity());
+    turning = ra->getAngularVelocity().length() * a.body_radius +
+              rb->getAngularVelocity().length() * b.body_radius;
+  }
+  const double reach = 1.5 * cs.time_step;
   for (std::size_t i = 0; i < a.plane_normals.size(); ++i) {
     const btVector3& n_A = a.plane_normals[i];
+    const double approach = std::max(0.0, -n_A.dot(v_ab)) + turning;
     // The point of b deepest into the plane: b's support along -n.
     const btVector3 s_B = b_convex->localGetSupportingVertex(R_BA * -n_A);
-    if (n_A.dot(X_AB * s_B) > a.plane_offsets[i] + distance) return true;
+    if (n_A.dot(X_AB * s_B) > a.plane_offsets[i] + cs.cull_distance + reach * approach) return true;
   }
   return false;
 }
@@ -52,8 +68,7 @@ bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
   const ShapeTag* tb = TagOf(b);
   if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return true;
   if (ta->ignore_body == tb->body || tb->ignore_body == ta->body) return false;
-  const double d = ta->settings->cull_distance;
-  return !SeparatedByPlaneOf(*ta, b, *tb, d) && !SeparatedByPlaneOf(*tb, a, *ta, d);
+  return !SeparatedByPlaneOf(*ta, b, *tb) && !SeparatedByPlaneOf(*tb, a, *ta);
 }
 
 void InstallCollisionHooks(double contact_breaking_threshold, double deactivation_time) {

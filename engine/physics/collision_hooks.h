@@ -15,7 +15,7 @@ namespace lama::physics {
 // culling and friction hooks.
 void InstallCollisionHooks(double contact_breaking_threshold, double deactivation_time);
 
-// Culling: false when a plane of one shape separates the other by more than the cull distance.
+// Culling: false when a plane of one shape separates the other by more than the pair's reach.
 // Exposed for tests.
 bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b);
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <new>
 
 #include "engine/physics/bullet_convert.h"
@@ -86,7 +87,6 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
   const btVector3 c = X_CY.getOrigin();
   const btVector3 a = X_CY.getBasis().getColumn(up);
   const double max_sin = std::sin(cs.exact_max_tilt);
-  const double min_length = 4.0 * cs.exact_threshold;
 
   struct Point {
     btVector3 p_C;  // on the pin
@@ -106,41 +106,55 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
     any_face = true;
     const btVector3 e = (u - a * ua).normalized();
     const btVector3 base = c + e * r;  // the generator nearest the face: L(t) = base + t a
-    // Clip the generator to the face's polygon (its prism along the normal).
-    double t0 = -h;
-    double t1 = h;
+    // Clip the generator to the face's polygon (its prism along the normal): to the edges along the
+    // pin (the face's span around the hole) and to those across it (the hole's mouths).
+    double l0 = -h;
+    double l1 = h;
+    double e0 = -std::numeric_limits<double>::infinity();
+    double e1 = std::numeric_limits<double>::infinity();
     const std::size_t m = face.polygon_C.size();
     btVector3 g(0, 0, 0);
     for (const Eigen::Vector3d& v : face.polygon_C) g += Bt(v) * kUnitsPerInch;
     g /= static_cast<double>(m);
-    for (std::size_t i = 0; i < m && t0 <= t1; ++i) {
+    for (std::size_t i = 0; i < m; ++i) {
       const btVector3 vi = Bt(face.polygon_C[i]) * kUnitsPerInch;
       const btVector3 vj = Bt(face.polygon_C[(i + 1) % m]) * kUnitsPerInch;
       btVector3 inward = n_out.cross(vj - vi);
       if (inward.dot(g - vi) < 0) inward = -inward;
+      const bool along = std::abs((vj - vi).normalized().dot(a)) > 0.7;
+      double& lo = along ? l0 : e0;
+      double& hi = along ? l1 : e1;
       const double k = inward.dot(a);
       const double b = inward.dot(base - vi);
       if (std::abs(k) < 1e-15) {
-        if (b < 0) t1 = t0 - 1;  // parallel to this edge and outside it
+        if (b < 0) hi = lo - 1;  // parallel to this edge and outside it
         continue;
       }
       const double t = -b / k;
       if (k > 0) {
-        t0 = std::max(t0, t);
+        lo = std::max(lo, t);
       } else {
-        t1 = std::min(t1, t);
+        hi = std::min(hi, t);
       }
     }
-    if (t1 - t0 < min_length) return false;  // the pin is at the face's edge: the rim, or entering
+    if (l1 < l0) continue;  // the pin lies beside another piece's face
     auto gap_at = [&](double t) { return w - u.dot(base + a * t); };
-    for (double t : {t0, t1}) {
-      // The pin's axis must be well inside the hole, not beside the piece.
-      if (w - u.dot(c + a * t) < 0.5 * r) return false;
+    // The pin's axis must be well inside the hole, not beside the piece.
+    auto axis_inside = [&](double t) { return w - u.dot(c + a * t) >= 0.5 * r; };
+    const double t0 = std::max(l0, e0);
+    const double t1 = std::min(l1, e1);
+    if (t1 < t0) {
+      // The pin has not reached the face along the hole: its end nearest the face is in the hole's
+      // opening (nothing to touch here yet), or on its rim (GJK's case).
+      const double tip = e0 > l1 ? l1 : l0;
+      if (!axis_inside(tip) || gap_at(tip) < -cs.exact_edge_tolerance) return false;
+      continue;
     }
-    // Where the generator leaves the face's polygon at an edge (the hole's mouth), the pin must not
-    // reach past the face there: otherwise its tip is on the rim, a case for GJK.
-    if (t0 > -h && gap_at(t0) < -cs.exact_edge_tolerance) return false;
-    if (t1 < h && gap_at(t1) < -cs.exact_edge_tolerance) return false;
+    if (!axis_inside(t0) || !axis_inside(t1)) return false;
+    // Where the generator leaves the face across a mouth, the pin must not reach past the face
+    // there: otherwise its tip is on the rim, a case for GJK.
+    if (t0 > l0 && gap_at(t0) < -cs.exact_edge_tolerance) return false;
+    if (t1 < l1 && gap_at(t1) < -cs.exact_edge_tolerance) return false;
     for (double t : {t0, t1}) {
       if (count < 8) points[count++] = Point{base + a * t, u, gap_at(t)};
     }

@@ -15,6 +15,7 @@
 #include "engine/physics/convex_polyhedron.h"
 #include "engine/physics/cylinder_face_collision.h"
 #include "engine/physics/grip_constraint.h"
+#include "engine/physics/grown_shapes.h"
 #include "engine/physics/shape_tag.h"
 
 namespace lama::physics {
@@ -29,6 +30,7 @@ struct Body {
   std::unique_ptr<btCompoundShape> compound;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;  // one per compound child
   std::vector<std::unique_ptr<ShapeTag>> tags;            // one per compound child
+  ShapeTag body_tag;                                      // the compound's own
   std::vector<CollisionPiece> pieces;                     // parts: one per child
   std::vector<BoxSpec> boxes;                             // box bodies: one per child
   std::unique_ptr<btRigidBody> rb;
@@ -77,7 +79,7 @@ struct PhysicsWorld::Impl {
     cs.cull_distance = ws.contact_threshold_in * kInch;
     cs.exact_threshold = ws.exact_contact_threshold_in * kInch;
     cs.exact_enabled = ws.exact_pin_in_hole;
-    cs.exact_edge_tolerance = 2.0 * ws.margin_in * kInch;
+    cs.exact_edge_tolerance = ws.exact_edge_tolerance_in * kInch;
     cs.time_step = ws.time_step_s;
     InstallCollisionHooks(ws.contact_threshold_in * kInch, ws.sleep_after_s);
     // Absolute contact threshold: Bullet's default scales it with each shape's size, which for a
@@ -168,9 +170,14 @@ struct PhysicsWorld::Impl {
     b.tags.push_back(std::move(tag));
   }
 
-  std::unique_ptr<btBoxShape> MakeBox(const Eigen::Vector3d& half_in, std::vector<btVector3>* n,
-                                      std::vector<double>* d) {
-    auto box = std::make_unique<btBoxShape>(ToBtPoint(half_in));
+  double Growth() const {
+    return (settings.contact_threshold_in + 3.0 * settings.max_speed_in_s * settings.time_step_s) *
+           kInch;
+  }
+
+  std::unique_ptr<btCollisionShape> MakeBox(const Eigen::Vector3d& half_in,
+                                            std::vector<btVector3>* n, std::vector<double>* d) {
+    auto box = MakeGrownBox(ToBtPoint(half_in), Growth());
     box->setMargin(settings.margin_in * kInch);  // inside the box: its size is kept
     for (int a = 0; a < 3; ++a) {
       for (double s : {1.0, -1.0}) {
@@ -189,6 +196,12 @@ struct PhysicsWorld::Impl {
     btScalar radius = 0;
     b.compound->getBoundingSphere(center, radius);
     b.radius = center.length() + radius;
+    b.body_tag.body = static_cast<int>(bodies.size()) - 1;
+    b.body_tag.friction = &friction;
+    b.body_tag.settings = &cs;
+    b.compound->setUserPointer(&b.body_tag);
+    for (auto& t : b.tags) t->body_radius = b.radius;
+    b.body_tag.body_radius = b.radius;
     const double m = b.kind == BodyKind::kDynamic ? mass : 0.0;
     btRigidBody::btRigidBodyConstructionInfo info(m, nullptr, b.compound.get(),
                                                   m > 0 ? inertia : btVector3(0, 0, 0));
@@ -207,6 +220,7 @@ struct PhysicsWorld::Impl {
     b.mass = mass;
     b.inertia = inertia;
     for (auto& t : b.tags) t->object = b.rb.get();
+    b.body_tag.object = b.rb.get();
     world.addRigidBody(b.rb.get());
     ApplyGravity(b);
   }
@@ -383,7 +397,8 @@ BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
     if (piece.shape == PieceShape::kBox) {
       shape = w.MakeBox(piece.half_extents, &normals, &offsets);
     } else if (piece.shape == PieceShape::kCylinder) {
-      auto cyl = std::make_unique<btCylinderShapeZ>(
+      auto cyl = std::make_unique<GrownAabb<btCylinderShapeZ>>(
+          w.Growth(),
           btVector3(piece.radius * kInch, piece.radius * kInch, piece.half_length * kInch));
       cyl->setMargin(margin * kInch);  // inside the cylinder: its size is kept
       shape = std::move(cyl);
@@ -411,7 +426,7 @@ BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
       const ConvexPolyhedron shrunk = FromHalfSpaces(planes, lo - Eigen::Vector3d::Constant(1),
                                                      hi + Eigen::Vector3d::Constant(1));
       if (shrunk.empty() || shrunk.Volume() <= 1e-15) continue;  // thinner than two margins
-      auto hull = std::make_unique<btConvexHullShape>();
+      auto hull = std::make_unique<GrownAabb<btConvexHullShape>>(w.Growth());
       for (const Eigen::Vector3d& v : shrunk.Vertices()) hull->addPoint(ToBtPoint(v), false);
       hull->setMargin(margin * kInch);
       hull->recalcLocalAabb();
@@ -613,24 +628,26 @@ GripState PhysicsWorld::Grip(JointId joint) const {
 
 void PhysicsWorld::Step() {
   Impl& w = *impl_;
-  // Solver distance of contacts: the base plus twice what a body can travel in one step, so an
-  // approaching contact is solved before it is reached while resting ones stay few.
+  // Contacts are made and kept within the pair's reach (ReachDistance): the threshold plus what the
+  // two bodies can close in a step and a half; they are solved within the solver distance plus
+  // twice that closing, so that an approaching contact is solved before it is reached while
+  // resting ones stay few. New manifolds take the globals and the bodies' values at creation,
+  // which are set for the fastest body; existing ones are set per pair.
   const double dt = w.settings.time_step_s;
   const double base = w.settings.solver_contact_distance_in * kInch;
-  for (auto& b : w.bodies) {
-    btRigidBody& rb = *b->rb;
-    if (b->kind == BodyKind::kStatic) {
-      rb.setContactProcessingThreshold(BT_LARGE_FLOAT);
-      continue;
-    }
-    const double travel =
-        (rb.getLinearVelocity().length() + rb.getAngularVelocity().length() * b->radius) * dt;
-    rb.setContactProcessingThreshold(base + 2.0 * travel);
-  }
+  double fastest = 0.0;
+  for (auto& b : w.bodies) fastest = std::max(fastest, StepTravel(b->rb.get(), b->radius, dt));
+  gContactBreakingThreshold = w.cs.cull_distance + 3.0 * fastest;
+  for (auto& b : w.bodies) b->rb->setContactProcessingThreshold(base + 4.0 * fastest);
   for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
     btPersistentManifold* m = w.dispatcher.getManifoldByIndexInternal(i);
-    m->setContactProcessingThreshold(std::min(m->getBody0()->getContactProcessingThreshold(),
-                                              m->getBody1()->getContactProcessingThreshold()));
+    const ShapeTag* t0 = TagOf(m->getBody0()->getCollisionShape());
+    const ShapeTag* t1 = TagOf(m->getBody1()->getCollisionShape());
+    if (t0 == nullptr || t1 == nullptr) continue;
+    const double closing =
+        StepTravel(t0->object, t0->body_radius, dt) + StepTravel(t1->object, t1->body_radius, dt);
+    m->setContactProcessingThreshold(base + 2.0 * closing);
+    m->setContactBreakingThreshold(ReachDistance(w.cs, *t0, *t1));
   }
   w.world.stepSimulation(w.settings.time_step_s, 0, w.settings.time_step_s);
   for (Joint& j : w.joints) {

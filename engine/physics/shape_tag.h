@@ -49,14 +49,30 @@ struct ShapeTag {
   std::vector<double> plane_offsets;
   const FrictionTable* friction = nullptr;
   const CollisionSettings* settings = nullptr;
-  int ignore_body =
-      -1;  // this shape does not collide with that body (fingers and the part they hold)
+  // This shape does not collide with that body (the fingers and the part they hold).
+  int ignore_body = -1;
+  double body_radius = 0.0;  // bounding sphere of the body about its centre of mass (Bullet units)
 
   btTransform WorldTransform() const { return object->getWorldTransform() * X_BS; }
 };
 
 inline const ShapeTag* TagOf(const btCollisionShape* shape) {
   return shape == nullptr ? nullptr : static_cast<const ShapeTag*>(shape->getUserPointer());
+}
+
+// How far any point of a body can move in one step at its present velocity (Bullet units).
+inline double StepTravel(const btCollisionObject* object, double radius, double dt) {
+  const btRigidBody* b = btRigidBody::upcast(object);
+  if (b == nullptr) return 0.0;
+  return (b->getLinearVelocity().length() + b->getAngularVelocity().length() * radius) * dt;
+}
+
+// The distance within which two bodies' pieces are paired and contacts made: the contact
+// threshold plus what they can close in a step and a half, so that an approaching contact is made
+// (and solved) the step before it is reached instead of being found already penetrating.
+inline double ReachDistance(const CollisionSettings& cs, const ShapeTag& a, const ShapeTag& b) {
+  return cs.cull_distance + 1.5 * (StepTravel(a.object, a.body_radius, cs.time_step) +
+                                   StepTravel(b.object, b.body_radius, cs.time_step));
 }
 
 }  // namespace lama::physics

@@ -1,26 +1,33 @@
 #pragma once
 // The numerical settings of the Bullet world, with the measurements that chose them
 // (docs/physics.md has the experiments). Lengths in inches, times in seconds: the physics converts
-// to its own scale (physics_units.h) at the boundary.
+// to its own scale (bullet_convert.h) at the boundary.
 
 namespace lama::physics {
 
 struct WorldSettings {
-  // Fixed step. At 2 kHz a peg 0.0002 in beyond the 0.0005 in clearance of the piston parts lands
-  // on the rim and one within it goes in; at 1 kHz pegs up to 0.0002 in beyond the clearance were
-  // pushed in sideways, at 500 Hz all were (docs/physics.md, "step").
+  // Fixed step. At 1/2000 s pegs 1.05 clearances or more off the 0.0005 in fit land on the rim and
+  // stay there under the inserting force, the aligned one goes fully on, and a held rod tilts
+  // 3e-5 rad in the fingers on landing. At 1/1000 s the aligned peg jammed at the hole's mouth
+  // (tight_fit) and landed pegs sank 5e-5 in with 1.2e-4 rad of tilt; 1/4000 s halves the speed for
+  // nothing the checks need (bench/physics_fit_study step; docs/physics.md).
   double time_step_s = 1.0 / 2000.0;
-  // Gauss-Seidel iterations: the fit's outcome and force readings did not change between 20 and 50
-  // (the pin-in-hole contacts are few and exact), so the cheaper end is used.
+  // Gauss-Seidel iterations: 10 and 20 let a landed rod tilt 2e-4 and 7e-5 rad in the fingers, 30
+  // 2.3e-5, 60 6e-6 at 25% more cost; outcomes of the checks are the same from 10 to 60.
   int solver_iterations = 30;
-  // Collision margin of every shape: 2% of the 0.0005 in radial clearance. Box and cylinder margins
-  // lie inside their stated size; convex pieces are shrunk by it, so every shape keeps its size.
-  double margin_in = 1e-5;
-  // Contacts are created and kept closer than this (Bullet's contact breaking threshold; also the
-  // distance beyond which piece pairs are culled before the narrow phase). It covers the travel of
-  // one step at the robot's top speed of 1 in/s (0.0005 in) only partly; motions expected to touch
-  // run slower (docs/physics.md).
+  // Collision margin of every shape: 0.4% of the 0.0005 in radial clearance. Box and cylinder
+  // margins lie inside their stated size; convex pieces are shrunk by it, so every shape keeps its
+  // size. Margins round the edges: with 1e-5 in (2%) a peg 1.05 clearances off landed on the rim
+  // and was then pushed in over the rounded edges, with 2e-6 and 1e-6 it stayed.
+  double margin_in = 2e-6;
+  // Contacts are created and kept closer than this plus what the two bodies can close in a step
+  // and a half (Bullet's contact breaking threshold, set per pair every step; also the distance
+  // beyond which piece pairs are culled before the narrow phase).
   double contact_threshold_in = 2e-4;
+  // The fastest relative motion of two bodies the world is sized for: pieces' bounding boxes are
+  // grown by the contact threshold plus three steps at this speed, so that contacts approaching at
+  // up to it are made before they are reached (the robot's axes top out at 1 in/s).
+  double max_speed_in_s = 2.0;
   // Contact points are handed to the solver only when closer than this plus twice the travel of
   // their bodies in one step (the others stay in their manifolds, unsolved): a face of many pieces
   // against a block has a few touching points and a hundred within contact_threshold_in.
@@ -30,6 +37,9 @@ struct WorldSettings {
   // in a hole then touches two or three faces, not the dozen within contact_threshold_in.
   double exact_contact_threshold_in = 1e-5;
   bool exact_pin_in_hole = true;  // false: Bullet's GJK for every pair (for comparisons)
+  // Where the pin's line leaves a hole face at an edge (the hole's mouth), a penetration up to this
+  // still counts as the pin inside the hole; deeper, its tip may be on the rim and GJK decides.
+  double exact_edge_tolerance_in = 2e-5;
   // Split-impulse position correction per step for penetrations (no energy is added).
   double contact_erp = 0.8;
   // Error reduction of joints (grips).

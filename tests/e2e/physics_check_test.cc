@@ -1,4 +1,5 @@
-// End-to-end: `lama physics-check` on the shipped rod-on-pin scenario.
+// End-to-end: `lama physics-check` on the shipped rod-on-pin scenario (slow under ASan: every
+// check runs).
 
 #include <gtest/gtest.h>
 
@@ -33,14 +34,6 @@ TEST(PhysicsCheckCliTest, TextPrintsOneLinePerCheck) {
     EXPECT_NE(r.out.substr(at, 30).find("PASS"), std::string::npos) << name;
   }
   EXPECT_NE(r.out.find("realtime_factor"), std::string::npos);
-}
-
-TEST(PhysicsCheckCliTest, BadInputExitsWithTwo) {
-  const CliResult bad_seed = RunLama({"physics-check", "--seed", "many"});
-  EXPECT_EQ(bad_seed.exit_code, 2);
-  const CliResult missing = RunLama({"physics-check", "--scenario", "no/such/file.yaml"});
-  EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find("no/such/file.yaml"), std::string::npos) << missing.err;
 }
 
 }  // namespace
