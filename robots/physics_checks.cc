@@ -176,12 +176,24 @@ auto Stepping(CheckResult* r, F&& f) {
   }
 }
 
+// A check in progress: its result and its clock.
+struct CheckRun {
+  explicit CheckRun(const char* name) : t0(Clock::now()) { r.name = name; }
+  // The result, with the simulated time and the wall time since the start.
+  CheckResult Done(double sim_s) {
+    r.sim_s = sim_s;
+    r.wall_s = Seconds(t0);
+    return r;
+  }
+  CheckResult r;
+  Clock::time_point t0;
+};
+
 }  // namespace
 
 CheckResult CheckTightFit(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "tight_fit";
+  CheckRun run("tight_fit");
+  CheckResult& r = run.r;
   auto robot = MakeSimulatedLittleRobot(rod_on_pin, Exact(options));
   const SceneModel& scene = robot->scene();
   const Fit fit = FindFit(scene);
@@ -236,15 +248,12 @@ CheckResult CheckTightFit(const Scenario& rod_on_pin, const PhysicsCheckOptions&
       "entered by {}; pushed in to depth {:.4f} in of {:.4f} in full engagement (error {:.5f} in, "
       "limit 0.002), ended by {}",
       ToString(enter.termination), depth, full, error, ToString(res.termination));
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(robot->TimeSeconds());
 }
 
 CheckResult CheckRimLanding(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "rim_landing";
+  CheckRun run("rim_landing");
+  CheckResult& r = run.r;
   const Fit fit = FindFit(rod_on_pin.scene);
   // Three clearances off to the side, no search.
   Scenario s = rod_on_pin;
@@ -286,9 +295,7 @@ CheckResult CheckRimLanding(const Scenario& rod_on_pin, const PhysicsCheckOption
       "offset {:.4f} in: ended by {} at x {:.4f} in, {:.5f} in from the rim "
       "(limit 0.001), peg {:.5f} in into the hole",
       offset, ToString(res.termination), res.end[I(Axis::kX)], error, inside);
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(robot->TimeSeconds());
 }
 
 namespace {
@@ -299,9 +306,8 @@ const Eigen::Vector3d kOverTable(-1.0, 1.0, 1.5);
 }  // namespace
 
 CheckResult CheckTableTouch(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "table_touch";
+  CheckRun run("table_touch");
+  CheckResult& r = run.r;
   auto robot = MakeSimulatedLittleRobot(HandOverTable(rod_on_pin, kOverTable), Exact(options));
   const int part = robot->Grip().part;
   LAMA_CHECK(part >= 0);
@@ -325,15 +331,12 @@ CheckResult CheckTableTouch(const Scenario& rod_on_pin, const PhysicsCheckOption
       "ended by {} at z {:.4f} in, {:.5f} in from the contact height {:.4f} "
       "(limit 0.001)",
       ToString(res.termination), res.end[I(Axis::kZ)], error, z_contact);
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(robot->TimeSeconds());
 }
 
 CheckResult CheckOverforce(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "overforce";
+  CheckRun run("overforce");
+  CheckResult& r = run.r;
   SimulationOptions sim = Exact(options);
   double deepest = 0.0;  // most negative distance of any contact with the table
   double peak = 0.0;
@@ -373,9 +376,7 @@ CheckResult CheckOverforce(const Scenario& rod_on_pin, const PhysicsCheckOptions
       "ended by {}, peak |zforce| {:.1f} N, deepest penetration into the table "
       "{:.6f} in, lowest point {:.5f} in",
       ToString(res.termination), peak, -deepest, lowest);
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(robot->TimeSeconds());
 }
 
 namespace {
@@ -418,9 +419,8 @@ Scenario WithBlock(const Scenario& s, const Eigen::Vector3d& hand, const Eigen::
 }  // namespace
 
 CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "force_reading";
+  CheckRun run("force_reading");
+  CheckResult& r = run.r;
   const Scenario s =
       WithBlock(rod_on_pin, Eigen::Vector3d(-1.0, -0.5, 1.5), -Eigen::Vector3d::UnitZ(), 0.05);
   auto robot = MakeSimulatedLittleRobot(s, Exact(options));
@@ -467,15 +467,12 @@ CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOpti
       "commanded {:.3f} N along z: read {:.4f} N ({:.2f}%); the block felt {:.4f} N, the push and "
       "the part's weight {:.4f} N within {:.2f}%; limit 5%",
       want, read, 100 * read_error, truth, weight, 100 * true_error);
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(robot->TimeSeconds());
 }
 
 CheckResult CheckNoise(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "noise";
+  CheckRun run("noise");
+  CheckResult& r = run.r;
   auto robot = MakeSimulatedLittleRobot(HandOverTable(rod_on_pin, kOverTable), Exact(options));
   const ForceSensorModel& model = robot->model().sensor;
   const double dt = options.world.time_step_s;
@@ -499,13 +496,15 @@ CheckResult CheckNoise(const Scenario& rod_on_pin, const PhysicsCheckOptions& op
                            model.force_noise_sigma_n, model.torque_noise_sigma_nm};
   const char* names[4] = {"x", "y", "z", "r"};
   r.pass = true;
-  double worst = 0.0;
+  double worst_mean = 0.0;
+  double worst_sd = 0.0;
   for (int k = 0; k < 4; ++k) {
     const double mean = sum[k] / n;
     const double sd = std::sqrt(std::max(0.0, sq[k] / n - mean * mean) * n / (n - 1));
     const double mean_error = std::abs(mean - want_mean[k]) / sigma[k];
     const double sd_error = std::abs(sd - sigma[k]) / sigma[k];
-    worst = std::max({worst, mean_error, sd_error});
+    worst_mean = std::max(worst_mean, mean_error);
+    worst_sd = std::max(worst_sd, sd_error);
     if (mean_error > 0.1 || sd_error > 0.1) r.pass = false;
     Figure(&r, std::string("mean_") + names[k], mean);
     Figure(&r, std::string("bias_") + names[k], want_mean[k]);
@@ -513,20 +512,19 @@ CheckResult CheckNoise(const Scenario& rod_on_pin, const PhysicsCheckOptions& op
     Figure(&r, std::string("sigma_") + names[k], sigma[k]);
   }
   Figure(&r, "samples", n);
-  Figure(&r, "worst_relative_error", worst);
+  Figure(&r, "worst_relative_error", std::max(worst_mean, worst_sd));
+  Figure(&r, "worst_mean_error", worst_mean);
+  Figure(&r, "worst_std_error", worst_sd);
   r.summary = fmt::format(
       "{} samples at rest: means within {:.1f}% of sigma of the drawn bias, "
       "standard deviations within {:.1f}% of sigma (limit 10%)",
-      n, 100 * worst, 100 * worst);
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+      n, 100 * worst_mean, 100 * worst_sd);
+  return run.Done(robot->TimeSeconds());
 }
 
 CheckResult CheckSlip(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "slip";
+  CheckRun run("slip");
+  CheckResult& r = run.r;
   const Scenario s =
       WithBlock(rod_on_pin, Eigen::Vector3d(-1.0, -1.0, 1.5), Eigen::Vector3d::UnitY(), 0.05);
   SimulationOptions sim = Exact(options);
@@ -574,15 +572,12 @@ CheckResult CheckSlip(const Scenario& rod_on_pin, const PhysicsCheckOptions& opt
       "predicted slip at {:.2f} N: at {:.2f} N the part turned {:.5f} rad in the "
       "fingers; pushed on, the force peaked at {:.2f} N and it turned {:.3f} rad",
       predicted, 0.5 * predicted, turn_low, peak, turn_high);
-  r.sim_s = robot->TimeSeconds();
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(robot->TimeSeconds());
 }
 
 CheckResult CheckDeterminism(const Scenario& rod_on_pin, const PhysicsCheckOptions& options) {
-  const Clock::time_point t0 = Clock::now();
-  CheckResult r;
-  r.name = "determinism";
+  CheckRun run("determinism");
+  CheckResult& r = run.r;
   double sim_time = 0.0;
   // Every step's axis readings and force readings, with all noise and errors on.
   auto trace = [&](std::uint64_t seed) {
@@ -625,9 +620,7 @@ CheckResult CheckDeterminism(const Scenario& rod_on_pin, const PhysicsCheckOptio
   r.summary = fmt::format("seed {} twice: {} values {}; seed {}: {}", options.seed, a.size(),
                           same ? "bit-identical" : "DIFFERENT", options.seed + 1,
                           differs ? "differs" : "IDENTICAL");
-  r.sim_s = sim_time;
-  r.wall_s = Seconds(t0);
-  return r;
+  return run.Done(sim_time);
 }
 
 std::vector<CheckResult> RunPhysicsChecks(const Scenario& rod_on_pin,

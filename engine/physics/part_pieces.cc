@@ -95,30 +95,24 @@ int SidesOf(const DecompositionOptions& options, const Part& part, int component
   return part.component(component).primitive.sides;
 }
 
-// True when no point of `piece` is strictly inside every face of the hole.
+// True when every point lies on or outside the plane n . x = d.
+bool AllOutside(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& n, double d) {
+  for (const Eigen::Vector3d& p : points) {
+    if (n.dot(p) < d - 1e-11) return false;
+  }
+  return true;
+}
+
+// True when a face plane of either the piece or the hole separates them.
 bool Disjoint(const ConvexPolyhedron& piece, const std::vector<TaggedFace>& hole) {
   const std::vector<Eigen::Vector3d> pv = piece.Vertices();
   for (const TaggedFace& f : hole) {
-    bool all_out = true;
-    for (const Eigen::Vector3d& p : pv) {
-      if (f.normal.dot(p) < f.offset - 1e-11) {
-        all_out = false;
-        break;
-      }
-    }
-    if (all_out) return true;
+    if (AllOutside(pv, f.normal, f.offset)) return true;
   }
   std::vector<Eigen::Vector3d> hv;
   for (const TaggedFace& f : hole) hv.insert(hv.end(), f.polygon.begin(), f.polygon.end());
   for (const PolyFace& f : piece.faces()) {
-    bool all_out = true;
-    for (const Eigen::Vector3d& p : hv) {
-      if (f.normal.dot(p) < f.offset - 1e-11) {
-        all_out = false;
-        break;
-      }
-    }
-    if (all_out) return true;
+    if (AllOutside(hv, f.normal, f.offset)) return true;
   }
   return false;
 }

@@ -16,6 +16,13 @@ const SceneModel& Parts() {
   return scene;
 }
 
+// The rod's pieces with the sides the scene calls for.
+std::vector<CollisionPiece> RodPieces(const Part& rod) {
+  DecompositionOptions opt;
+  opt.sides = ChooseSides(Parts(), rod, 0.1, 0.001);
+  return DecomposePart(rod, opt);
+}
+
 double TotalVolume(const std::vector<CollisionPiece>& pieces) {
   double v = 0;
   for (const CollisionPiece& p : pieces) v += p.volume_in3;
@@ -60,9 +67,8 @@ TEST(SidesTest, TightestClearanceComesFromTheScene) {
 
 TEST(DecomposeTest, RingAroundACoaxialHoleIsOneSectorPerSide) {
   const Part& rod = Parts().part(Parts().FindPart("PISTON-ROD"));
-  DecompositionOptions opt;
-  opt.sides = ChooseSides(Parts(), rod, 0.1, 0.001);
-  const std::vector<CollisionPiece> pieces = DecomposePart(rod, opt);
+  const std::vector<CollisionPiece> pieces = RodPieces(rod);
+  const std::vector<int> sides = ChooseSides(Parts(), rod, 0.1, 0.001);
   const int host = rod.FindComponent("PIN-END-CYL");
   const int hole = rod.FindComponent("PIN-END-HOLE");
   int count = 0;
@@ -80,7 +86,7 @@ TEST(DecomposeTest, RingAroundACoaxialHoleIsOneSectorPerSide) {
     EXPECT_NEAR(f.offset, -0.081, 1e-12);
     EXPECT_NEAR(f.normal_C.z(), 0.0, 1e-12);
   }
-  const int n = opt.sides[static_cast<std::size_t>(hole)];
+  const int n = sides[static_cast<std::size_t>(hole)];
   EXPECT_EQ(count, n);
   // Annulus between the two circumscribed polygons.
   const double ring = n * std::tan(kPi / n) * (0.134 * 0.134 - 0.081 * 0.081) * 0.16;
@@ -144,9 +150,7 @@ TEST(DecomposeTest, PistonPiecesCoverTheMaterialAndNotTheHoles) {
 
 TEST(DecomposeTest, ClassifiesContactsOnPieces) {
   const Part& rod = Parts().part(Parts().FindPart("PISTON-ROD"));
-  DecompositionOptions opt;
-  opt.sides = ChooseSides(Parts(), rod, 0.1, 0.001);
-  const std::vector<CollisionPiece> pieces = DecomposePart(rod, opt);
+  const std::vector<CollisionPiece> pieces = RodPieces(rod);
   const int host = rod.FindComponent("PIN-END-CYL");
   const int hole = rod.FindComponent("PIN-END-HOLE");
   for (const CollisionPiece& p : pieces) {

@@ -4,16 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/model/loader.h"
+#include "tests/physics/scenarios.h"
 
 namespace lama {
 namespace {
 
-const Scenario& RodOnPin() {
-  static const Scenario s =
-      LoadScenario(std::string(LAMA_SOURCE_DIR) + "/scenarios/rod_on_pin.yaml");
-  return s;
-}
+using testing::RodOnPin;
 
 double Figure(const CheckResult& r, const std::string& name) {
   for (const CheckFigure& f : r.figures) {

@@ -11,21 +11,13 @@
 #include "engine/common/error.h"
 #include "engine/common/units.h"
 #include "engine/model/loader.h"
+#include "tests/physics/scenarios.h"
 
 namespace lama {
 namespace {
 
-const Scenario& RodOnPin() {
-  static const Scenario s =
-      LoadScenario(std::string(LAMA_SOURCE_DIR) + "/scenarios/rod_on_pin.yaml");
-  return s;
-}
-
-const Scenario& PistonStart() {
-  static const Scenario s =
-      LoadScenario(std::string(LAMA_SOURCE_DIR) + "/scenarios/piston_assembly.yaml");
-  return s;
-}
+using testing::PistonStart;
+using testing::RodOnPin;
 
 SimulationOptions NoNoise() {
   SimulationOptions o;
