@@ -10,3 +10,11 @@ add_executable(llama_bench llama_bench.cc)
 target_link_libraries(llama_bench PRIVATE lama_llama lama_kinematic_robot lama_model
                                           benchmark::benchmark)
 target_compile_definitions(llama_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Steps per second of the simulated Little Robot in the full piston scene (issue #3).
+add_executable(physics_bench physics_bench.cc)
+target_link_libraries(physics_bench PRIVATE lama_options lama_sim_robot benchmark::benchmark)
+target_compile_definitions(physics_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The fit study behind the physics settings (docs/physics.md): prints tables, not a benchmark.
+add_executable(physics_fit_study physics_fit_study.cc)
+target_link_libraries(physics_fit_study PRIVATE lama_options lama_sim_robot)
+target_compile_definitions(physics_fit_study PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

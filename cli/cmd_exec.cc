@@ -33,9 +33,10 @@ struct ExecOptions {
   std::uint64_t seed = 1;
   std::string trace;
   std::vector<std::string> params;
-  std::string robot = "kinematic";
+  std::string robot = "simulated";
   long long max_statements = 200'000'000;
   bool json = false;
+  bool no_noise = false;
 };
 
 // Counts terminations and forwards every record to the JSON-lines trace when one is written.
@@ -92,7 +93,7 @@ int RunExec(const ExecOptions& opt) {
     return kExitBadInput;
   }
 
-  std::unique_ptr<Robot> robot = MakeRobot(scenario, RobotOptions{*kind, opt.seed});
+  std::unique_ptr<Robot> robot = MakeRobot(scenario, RobotOptions{*kind, opt.seed, !opt.no_noise});
   llama::JsonLinesTrace trace(scenario.robot);
   CountingSink sink(opt.trace.empty() ? nullptr : &trace);
   llama::RunOptions run_options;
@@ -166,7 +167,11 @@ void RegisterExec(CLI::App& app, Runner* run) {
                   "set or add a parameter of the table: NAME=VALUE (a number, optionally with "
                   "mm, in, deg or rad); repeatable")
       ->allow_extra_args(false);
-  cmd->add_option("--robot", opt->robot, "robot implementation: kinematic (default)");
+  cmd->add_option("--robot", opt->robot,
+                  "robot implementation: simulated (Bullet, default) or kinematic (configuration-"
+                  "space boxes, exact forces; fast)");
+  cmd->add_flag("--no-noise", opt->no_noise,
+                "no positioning error, placement uncertainty or sensor noise (simulated robot)");
   cmd->add_option("--max-statements", opt->max_statements,
                   "stop a run after this many evaluated forms (default 2e8)");
   cmd->add_flag("--json", opt->json,

@@ -12,5 +12,6 @@ using Runner = std::function<int()>;
 void RegisterCheck(CLI::App& app, Runner* run);
 void RegisterRender(CLI::App& app, Runner* run);
 void RegisterExec(CLI::App& app, Runner* run);
+void RegisterPhysicsCheck(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

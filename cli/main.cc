@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   RegisterCheck(app, &run);
   RegisterRender(app, &run);
   RegisterExec(app, &run);
+  RegisterPhysicsCheck(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,10 +2,8 @@
 // The one place where a scenario becomes a Robot (robots/robot.h) for `lama exec` (and, later,
 // `lama run` and the Monte-Carlo studies).
 //
-// Today the only implementation is the kinematic robot (robots/kinematic_robot.h). The Bullet
-// simulator of issue #3 plugs in here: add `kSimulated` to RobotKind (name "simulated"), make it
-// the default, and in MakeRobot return MakeSimulatedLittleRobot(scenario, options) from
-// robots/simulated_little_robot.h with the seed copied into its SimulationOptions.
+// Two implementations: the Little Robot simulated in Bullet (robots/simulated_little_robot.h, the
+// default) and the kinematic stand-in (robots/kinematic_robot.h) for fast tests.
 
 #include <cstdint>
 #include <memory>
@@ -20,15 +18,17 @@
 namespace lama {
 
 enum class RobotKind {
+  kSimulated,  // robots/simulated_little_robot.h: Bullet physics, noisy wrist, seeded errors
   kKinematic,  // robots/kinematic_robot.h: boxes in configuration space, exact forces
 };
-std::string_view ToString(RobotKind kind);  // "kinematic"
+std::string_view ToString(RobotKind kind);  // "simulated", "kinematic"
 std::optional<RobotKind> RobotKindFromString(std::string_view name);
 std::vector<std::string> RobotKindNames();
 
 struct RobotOptions {
-  RobotKind kind = RobotKind::kKinematic;
+  RobotKind kind = RobotKind::kSimulated;
   std::uint64_t seed = 1;  // every random draw of the robot (positioning error, noise)
+  bool noise = true;       // false: no positioning error, placement uncertainty or sensor noise
 };
 
 std::unique_ptr<Robot> MakeRobot(const Scenario& scenario, const RobotOptions& options);

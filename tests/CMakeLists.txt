@@ -45,3 +45,21 @@ lama_test(exec_cli_test LABEL llama LABELS e2e
   SOURCES llama/exec_cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(exec_cli_test lama)
+# The Bullet world and the simulated Little Robot (issue #3).
+lama_test(physics_test LABEL physics
+  SOURCES physics/part_pieces_test.cc physics/physics_world_test.cc physics/robot_parts_test.cc
+          physics/simulated_robot_test.cc
+  DEPS lama_physics lama_sim_robot lama_model)
+lama_test(physics_checks_test LABEL physics
+  SOURCES physics/physics_checks_test.cc
+  DEPS lama_physics_checks lama_model)
+# Every check runs (about 25 s under ASan): labelled slow alone, since lama_test's extra LABELS do
+# not reach ctest.
+lama_test(e2e_physics_check_test LABEL slow
+  SOURCES e2e/physics_check_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(e2e_physics_check_test lama)
+lama_test(e2e_physics_check_input_test LABEL e2e
+  SOURCES e2e/physics_check_input_test.cc
+  DEPS lama_cli_runner)
+add_dependencies(e2e_physics_check_input_test lama)

@@ -42,7 +42,8 @@ TEST(ExecCliTest, FinishedProgramExitsZeroWithSummaryAndTrace) {
       "land.llama", "(CHANGE X BY -0.2 WHILE (XFORCE > (- \"detect-contact\")))\n(GETMF XPOS)\n");
   const std::string trace = TempPath("land.jsonl");
   fs::remove(trace);
-  CliResult r = RunLama({"exec", program, "--scenario", kScenario, "--trace", trace, "--json"});
+  CliResult r = RunLama({"exec", program, "--scenario", kScenario, "--trace", trace, "--json",
+                         "--robot", "kinematic"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j.at("status"), "finished");
@@ -145,14 +146,14 @@ TEST(ExecCliTest, ExamplePrograms) {
   // and each stops at its own error branch. The Bullet robot of issue #3 runs them for real.
   for (const char* p : {"scenarios/programs/rod_on_pin_force.llama",
                         "scenarios/programs/rod_on_pin_position.llama"}) {
-    CliResult r = RunLama({"exec", p, "--scenario", kScenario, "--json"});
+    CliResult r = RunLama({"exec", p, "--scenario", kScenario, "--json", "--robot", "kinematic"});
     EXPECT_EQ(r.exit_code, 1) << p << ": " << r.err;
     const json j = json::parse(r.out);
     EXPECT_EQ(j.at("status"), "error") << p;
     EXPECT_EQ(j.at("goal_met"), false) << p;
   }
-  CliResult force = RunLama(
-      {"exec", "scenarios/programs/rod_on_pin_force.llama", "--scenario", kScenario, "--json"});
+  CliResult force = RunLama({"exec", "scenarios/programs/rod_on_pin_force.llama", "--scenario",
+                             kScenario, "--json", "--robot", "kinematic"});
   EXPECT_NE(json::parse(force.out).at("error").at("message").get<std::string>().find("no landing"),
             std::string::npos);
 }
