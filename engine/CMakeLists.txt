@@ -15,3 +15,12 @@ lama_library(lama_model
 
 # Constraints evaluated on actual poses (goal checks); needs the scene model.
 lama_library(lama_goal SOURCES constraints/goal.cc DEPS lama_model fmt::fmt)
+
+# Spatial modeling (issue #5): ranges, box sets, convex clipping, INTERSECTION with a
+# bounding-volume tree, swept and interaction volumes, FINDSPACE (thesis III.3, IV.1, IV.7, A2).
+lama_library(lama_spatial
+  SOURCES spatial/interval.cc spatial/angle_set.cc spatial/box_set.cc spatial/convex_polyhedron.cc
+          spatial/bvh.cc spatial/world.cc spatial/intersection.cc spatial/planar_hull.cc
+          spatial/cylindrical.cc spatial/swept_volume.cc spatial/interaction_volume.cc
+          spatial/aligned_cover.cc spatial/findspace.cc spatial/contacts.cc
+  DEPS lama_model fmt::fmt)

@@ -22,3 +22,9 @@ lama_test(e2e_check_test LABEL e2e
   SOURCES e2e/check_test.cc
   DEPS lama_cli_runner lama_geometry nlohmann_json::nlohmann_json)
 add_dependencies(e2e_check_test lama)
+
+# Spatial modeling (issue #5).
+lama_test(spatial_test LABEL spatial
+  SOURCES spatial/convex_polyhedron_test.cc spatial/interval_test.cc spatial/box_set_test.cc
+          spatial/intersection_test.cc
+  DEPS lama_spatial)
