@@ -26,5 +26,6 @@ add_dependencies(e2e_check_test lama)
 # Spatial modeling (issue #5).
 lama_test(spatial_test LABEL spatial
   SOURCES spatial/convex_polyhedron_test.cc spatial/interval_test.cc spatial/box_set_test.cc
-          spatial/intersection_test.cc
+          spatial/intersection_test.cc spatial/swept_volume_test.cc
+          spatial/interaction_volume_test.cc spatial/findspace_test.cc spatial/contacts_test.cc
   DEPS lama_spatial)

@@ -52,16 +52,16 @@ BoxSet3 OuterCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,
   for (int i = 0; i < nx; ++i) {
     const double x0 = bounds.lo.x() + bounds.Size().x() * i / nx;
     const double x1 = bounds.lo.x() + bounds.Size().x() * (i + 1) / nx;
-    const ConvexPolyhedron slab = poly_F.Clipped({Eigen::Vector3d::UnitX(), x1})
-                                      .Clipped({-Eigen::Vector3d::UnitX(), -x0});
+    const ConvexPolyhedron slab =
+        poly_F.Clipped({Eigen::Vector3d::UnitX(), x1}).Clipped({-Eigen::Vector3d::UnitX(), -x0});
     if (slab.IsEmpty()) continue;
     const Box3 slab_box = slab.BoundingBox();
     for (int j = 0; j < ny; ++j) {
       const double y0 = bounds.lo.y() + bounds.Size().y() * j / ny;
       const double y1 = bounds.lo.y() + bounds.Size().y() * (j + 1) / ny;
       if (y1 < slab_box.lo.y() || y0 > slab_box.hi.y()) continue;
-      const ConvexPolyhedron column = slab.Clipped({Eigen::Vector3d::UnitY(), y1})
-                                          .Clipped({-Eigen::Vector3d::UnitY(), -y0});
+      const ConvexPolyhedron column =
+          slab.Clipped({Eigen::Vector3d::UnitY(), y1}).Clipped({-Eigen::Vector3d::UnitY(), -y0});
       if (column.IsEmpty()) continue;
       boxes.push_back(column.BoundingBox());
     }

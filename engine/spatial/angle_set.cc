@@ -23,7 +23,8 @@ bool AngleInterval::Contains(double angle, double period, double tolerance) cons
 
 std::string AngleInterval::ToString() const {
   char buf[96];
-  std::snprintf(buf, sizeof buf, "[%.4g, %.4g] deg", ToDegrees(start) + 0.0, ToDegrees(end()) + 0.0);
+  std::snprintf(buf, sizeof buf, "[%.4g, %.4g] deg", ToDegrees(start) + 0.0,
+                ToDegrees(end()) + 0.0);
   return buf;
 }
 
@@ -36,7 +37,8 @@ AngleSet AngleSet::Arc(double start, double width, double period) {
   if (width >= period) return Full(period);
   const double s = WrapTo(start, period);
   if (s + width <= period) return AngleSet(period, IntervalSet({s, s + width}));
-  return AngleSet(period, IntervalSet(std::vector<Interval>{{s, period}, {0.0, s + width - period}}));
+  return AngleSet(period,
+                  IntervalSet(std::vector<Interval>{{s, period}, {0.0, s + width - period}}));
 }
 
 AngleSet AngleSet::Point(double angle, double period) { return Arc(angle, 0.0, period); }

@@ -1,8 +1,8 @@
 #pragma once
 // Boxes aligned with the axes of a frame: the "min-max xyz values" in which the thesis describes
 // intersection volumes (IV.1, Fig 4.2), rectangular ranges of positions on constraint planes
-// (III.2.5, Fig 3.5) and FINDSPACE areas (III.3.2). A box carries no frame itself: name the frame in
-// the variable (`box_G` is aligned with and expressed in G), or use FramedBox (framed_box.h).
+// (III.2.5, Fig 3.5) and FINDSPACE areas (III.3.2). A box carries no frame itself: name the frame
+// in the variable (`box_G` is aligned with and expressed in G), or use FramedBox (framed_box.h).
 //
 // Boxes are closed. A box may be flat along an axis (lo == hi): a constraint plane's intercept, or
 // a line. Empty when lo > hi along any axis.
@@ -62,9 +62,7 @@ struct BoxN {
   bool OverlapsInterior(const BoxN& other) const {
     return (lo.array() < other.hi.array()).all() && (other.lo.array() < hi.array()).all();
   }
-  BoxN Intersect(const BoxN& other) const {
-    return {lo.cwiseMax(other.lo), hi.cwiseMin(other.hi)};
-  }
+  BoxN Intersect(const BoxN& other) const { return {lo.cwiseMax(other.lo), hi.cwiseMin(other.hi)}; }
   BoxN Hull(const BoxN& other) const {
     if (IsEmpty()) return other;
     if (other.IsEmpty()) return *this;

@@ -59,7 +59,7 @@ BoxN<D> RegularIntersect(const BoxN<D>& a, const BoxN<D>& b) {
 }
 
 template <int D>
-std::vector<BoxN<D>> SubtractBox(const BoxN<D>& a, const BoxN<D>& b) {
+std::vector<BoxN<D>> SubtractBox(const BoxN<D>& a, const BoxN<D>& b, bool keep_faces) {
   if (a.IsEmpty()) return {};
   if (b.IsEmpty()) return {a};
   // Only b's relative interior is removed: along an axis where b is flat, a must be flat at the
@@ -75,20 +75,20 @@ std::vector<BoxN<D>> SubtractBox(const BoxN<D>& a, const BoxN<D>& b) {
   BoxN<D> rest = a;
   for (int k = 0; k < D; ++k) {
     if (b.lo[k] == b.hi[k]) continue;
-    if (rest.lo[k] < b.lo[k]) {
+    if (rest.lo[k] < b.lo[k] || (keep_faces && rest.lo[k] == b.lo[k] && rest.lo[k] < rest.hi[k])) {
       BoxN<D> piece = rest;
       piece.hi[k] = b.lo[k];
       out.push_back(piece);
       rest.lo[k] = b.lo[k];
     }
-    if (rest.hi[k] > b.hi[k]) {
+    if (rest.hi[k] > b.hi[k] || (keep_faces && rest.hi[k] == b.hi[k] && rest.lo[k] < rest.hi[k])) {
       BoxN<D> piece = rest;
       piece.lo[k] = b.hi[k];
       out.push_back(piece);
       rest.hi[k] = b.hi[k];
     }
   }
-  return out;  // `rest` lies inside b
+  return out;  // `rest` (less its faces) lies inside b
 }
 
 template <int D>
@@ -143,7 +143,7 @@ BoxSetN<D> BoxSetN<D>::Union(const BoxSetN& other) const {
       for (const Box& p : pieces) {
         // A flat piece lying inside a full box of this adds nothing.
         if (p.Dimension() < D && a.Contains(p)) continue;
-        for (const Box& q : SubtractBox(p, a)) next.push_back(q);
+        for (const Box& q : SubtractBox(p, a, false)) next.push_back(q);
       }
       pieces = std::move(next);
       if (pieces.empty()) break;
@@ -171,16 +171,27 @@ BoxSetN<D> BoxSetN<D>::Intersect(const BoxSetN& other) const {
 
 template <int D>
 BoxSetN<D> BoxSetN<D>::Subtract(const BoxSetN& other) const {
+  return Difference(other, false);
+}
+
+template <int D>
+BoxSetN<D> BoxSetN<D>::SubtractOpen(const BoxSetN& other) const {
+  return Difference(other, true);
+}
+
+template <int D>
+BoxSetN<D> BoxSetN<D>::Difference(const BoxSetN& other, bool keep_faces) const {
   std::vector<Box> pieces = boxes_;
   for (const Box& b : other.boxes_) {
     std::vector<Box> next;
     for (const Box& p : pieces) {
-      for (const Box& q : SubtractBox(p, b)) next.push_back(q);
+      for (const Box& q : SubtractBox(p, b, keep_faces)) next.push_back(q);
     }
     pieces = std::move(next);
   }
   BoxSetN out;
   out.boxes_ = std::move(pieces);
+  if (keep_faces) return FromBoxes(out.boxes_);  // faces may repeat
   out.Simplify();
   return out;
 }
@@ -253,8 +264,8 @@ std::string BoxSetN<D>::ToString() const {
 
 template class BoxSetN<2>;
 template class BoxSetN<3>;
-template std::vector<Box2> SubtractBox(const Box2&, const Box2&);
-template std::vector<Box3> SubtractBox(const Box3&, const Box3&);
+template std::vector<Box2> SubtractBox(const Box2&, const Box2&, bool);
+template std::vector<Box3> SubtractBox(const Box3&, const Box3&, bool);
 template Box2 RegularIntersect(const Box2&, const Box2&);
 template Box3 RegularIntersect(const Box3&, const Box3&);
 

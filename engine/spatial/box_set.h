@@ -43,6 +43,11 @@ class BoxSetN {
   BoxSetN Subtract(const BoxSetN& other) const;
   BoxSetN Subtract(const Box& box) const { return Subtract(BoxSetN(box)); }
   BoxSetN Complement(const Box& universe) const { return BoxSetN(universe).Subtract(*this); }
+  // The exact closed-set difference: this minus the open interior of `other`, keeping the faces
+  // and lines left where boxes of `other` fit exactly against each other (a target that fits its
+  // gap exactly has a single line of free positions). FINDSPACE and "no shared volume" use it.
+  BoxSetN SubtractOpen(const BoxSetN& other) const;
+  BoxSetN SubtractOpen(const Box& box) const { return SubtractOpen(BoxSetN(box)); }
 
   // Each box transformed by `f` and the results unioned (f may return an empty box).
   BoxSetN Map(const std::function<Box(const Box&)>& f) const;
@@ -57,15 +62,17 @@ class BoxSetN {
   std::string ToString() const;
 
  private:
+  BoxSetN Difference(const BoxSetN& other, bool keep_faces) const;
   std::vector<Box> boxes_;
 };
 
 using BoxSet2 = BoxSetN<2>;
 using BoxSet3 = BoxSetN<3>;
 
-// The pieces of `a` outside the interior of `b`, up to 2*D boxes (closure of a \ int b).
+// The pieces of `a` outside the interior of `b`, up to 2*D boxes: the closure of a minus int b
+// (regularized), or with `keep_faces` also the flat faces of a on b's boundary.
 template <int D>
-std::vector<BoxN<D>> SubtractBox(const BoxN<D>& a, const BoxN<D>& b);
+std::vector<BoxN<D>> SubtractBox(const BoxN<D>& a, const BoxN<D>& b, bool keep_faces = false);
 // Regularized intersection: empty when two boxes that are full along an axis only touch there.
 template <int D>
 BoxN<D> RegularIntersect(const BoxN<D>& a, const BoxN<D>& b);

@@ -4,13 +4,14 @@
 #include <cmath>
 
 #include "engine/common/units.h"
+#include "engine/spatial/interaction_volume.h"
 #include "engine/spatial/swept_volume.h"
 
 namespace lama::spatial {
 namespace {
 
-bool Touches(const ConvexPolyhedron& moving, const Eigen::Vector3d& shift, const ConvexPolyhedron& piece,
-             double inflate) {
+bool Touches(const ConvexPolyhedron& moving, const Eigen::Vector3d& shift,
+             const ConvexPolyhedron& piece, double inflate) {
   return !moving.Transformed(RigidTransform(shift)).Intersect(piece, inflate).IsEmpty();
 }
 
@@ -52,6 +53,28 @@ Interval ExactTravel(const ConvexPolyhedron& m, const Eigen::Vector3d& u, double
   return {std::max(0.0, lo - tol), std::min(len, hi + tol)};
 }
 
+// The angles in [a, b] at which `solid` (turning about A's z) may meet world solid `w`: the
+// volume it sweeps over [a, b] (the hull of its vertices' arcs) is tested, and split in two while
+// it touches and is wider than `tol`. Each test is conservative, so no touching angle is lost.
+void RefineTurn(const ConvexPolyhedron& solid_A, const RigidTransform& X_WA, double a, double b,
+                const SpatialWorld& world, SolidRef w, double inflate, double tol,
+                IntersectionStats* stats, std::vector<Interval>* out) {
+  PoseUncertainty turn;
+  turn.rot_z = {a, b};
+  SpatialObject piece;
+  piece.solids.push_back(MakeSolid(
+      "TURN", InteractionVolume(solid_A, Eigen::Vector3d::Zero(), turn).Transformed(X_WA)));
+  ++stats->pair_tests;
+  if (IntersectSolids(piece, 0, world.object(w.object), w.solid, inflate).empty()) return;
+  if (b - a <= tol) {
+    out->push_back({a, b});
+    return;
+  }
+  const double mid = 0.5 * (a + b);
+  RefineTurn(solid_A, X_WA, a, mid, world, w, inflate, tol, stats, out);
+  RefineTurn(solid_A, X_WA, mid, b, world, w, inflate, tol, stats, out);
+}
+
 void MarkAmbiguous(std::vector<PotentialContact>* contacts) {
   for (std::size_t i = 0; i < contacts->size(); ++i) {
     for (std::size_t j = 0; j < contacts->size(); ++j) {
@@ -61,9 +84,10 @@ void MarkAmbiguous(std::vector<PotentialContact>* contacts) {
       if (!a.travel.Intersect(b.travel).IsEmpty()) a.ambiguous = true;
     }
   }
-  std::stable_sort(contacts->begin(), contacts->end(), [](const PotentialContact& a, const PotentialContact& b) {
-    return a.travel.Hull().lo < b.travel.Hull().lo;
-  });
+  std::stable_sort(contacts->begin(), contacts->end(),
+                   [](const PotentialContact& a, const PotentialContact& b) {
+                     return a.travel.Hull().lo < b.travel.Hull().lo;
+                   });
 }
 
 }  // namespace
@@ -97,7 +121,8 @@ ContactHistory TranslationContacts(const SpatialWorld& world, const SpatialObjec
   if (len > 0) {
     envelope.solids.push_back(MakeSolid("PATH BOX", PathBox(vertices, origin, d).Polyhedron()));
   } else {
-    envelope.solids.push_back(MakeSolid("PATH BOX", ConvexPolyhedron::FromBox(BoundingBox(vertices))));
+    envelope.solids.push_back(
+        MakeSolid("PATH BOX", ConvexPolyhedron::FromBox(BoundingBox(vertices))));
   }
   IntersectOptions quick = options;
   quick.stop_at_first = true;
@@ -133,7 +158,7 @@ ContactHistory TranslationContacts(const SpatialWorld& world, const SpatialObjec
 
 ContactHistory RotationContacts(const SpatialWorld& world, const SpatialObject& moving,
                                 const RigidTransform& X_WA, double angle,
-                                const IntersectOptions& options) {
+                                const IntersectOptions& options, double angle_tolerance) {
   ContactHistory history;
   history.X_WP = X_WA;
   const SpatialObject swept = SweepRotation(moving, X_WA, angle);
@@ -166,7 +191,8 @@ ContactHistory RotationContacts(const SpatialWorld& world, const SpatialObject& 
         c->sections_A.push_back(p);
         for (const AnnulusSection& s : start) {
           // sign * alpha in [p.start - s.end, p.end - s.start]
-          const double lo = sign > 0 ? p.theta.start - s.theta.end() : s.theta.start - p.theta.end();
+          const double lo =
+              sign > 0 ? p.theta.start - s.theta.end() : s.theta.start - p.theta.end();
           possible = possible.Union(AngleSet::Arc(lo, p.theta.width + s.theta.width));
         }
       }
@@ -183,6 +209,25 @@ ContactHistory RotationContacts(const SpatialWorld& world, const SpatialObject& 
     }
     c->travel = c->travel.Union(IntervalSet(travel));
   }
+  // Refinement: the annulus sections are coarse when the axis passes through a solid.
+  const double sign = angle >= 0 ? 1.0 : -1.0;
+  for (PotentialContact& c : history.contacts) {
+    // Turning by -alpha is turning a mirrored frame (z reversed) by +alpha.
+    const RigidTransform X_WA_dir(
+        sign > 0 ? X_WA.rotation() : Eigen::Matrix3d(X_WA.rotation() * RotationX(kPi)),
+        X_WA.translation());
+    const ConvexPolyhedron solid_A =
+        moving.solids[static_cast<std::size_t>(c.moving_solid)].poly_W.Transformed(
+            X_WA_dir.inverse());
+    std::vector<Interval> refined;
+    for (const Interval& range : c.travel.intervals()) {
+      RefineTurn(solid_A, X_WA_dir, range.lo, range.hi, world, c.world, options.inflate,
+                 angle_tolerance, &history.stats, &refined);
+    }
+    c.travel = IntervalSet(refined);
+  }
+  std::erase_if(history.contacts, [](const PotentialContact& c) { return c.travel.IsEmpty(); });
+  history.clear = history.contacts.empty();
   MarkAmbiguous(&history.contacts);
   return history;
 }

@@ -10,7 +10,8 @@
 // (3) For translations the travel over which each solid may touch each convex piece of a contact
 // volume is computed exactly (to `tolerance`): the set of displacements at which a convex solid
 // meets a convex piece is an interval, found by bisection from a displacement known to touch. For
-// rotations the angular range comes from the annulus sections (conservative, as the thesis's).
+// rotations the angular ranges of the annulus sections (the thesis's) are refined by testing the
+// volumes swept over sub-ranges, to a tolerance; they stay conservative.
 
 #include <optional>
 #include <vector>
@@ -28,7 +29,7 @@ struct PotentialContact {
   // Translation: the displacements (in, 0 to |d|) at which they may touch. Rotation: the turning
   // angles (rad, 0 to |angle|, measured in the motion's direction).
   IntervalSet travel;
-  Box3 box_P;  // translation: the contact volume in the path frame P
+  Box3 box_P;                              // translation: the contact volume in the path frame P
   std::vector<AnnulusSection> sections_A;  // rotation: the contact volume about the axis
   bool ambiguous = false;  // its travel overlaps that of a contact with another object (V.2.2 (4))
 };
@@ -47,9 +48,13 @@ ContactHistory TranslationContacts(const SpatialWorld& world, const SpatialObjec
                                    const Eigen::Vector3d& d_W, const IntersectOptions& options = {},
                                    double tolerance = 1e-6);
 
-// The moving object turned by `angle` (rad; positive counter-clockwise) about A's z (X_WA).
+// The moving object turned by `angle` (rad; positive counter-clockwise) about A's z (X_WA). The
+// annulus-section ranges are refined by testing the volumes swept over sub-ranges (the hull of
+// the vertices' arcs) and splitting those that touch down to `angle_tolerance`: every angle at
+// which a contact is possible stays in the range.
 ContactHistory RotationContacts(const SpatialWorld& world, const SpatialObject& moving,
                                 const RigidTransform& X_WA, double angle,
-                                const IntersectOptions& options = {});
+                                const IntersectOptions& options = {},
+                                double angle_tolerance = 1e-3);
 
 }  // namespace lama::spatial

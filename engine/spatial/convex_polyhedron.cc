@@ -37,7 +37,8 @@ ConvexPolyhedron ConvexPolyhedron::Prism(const std::vector<Eigen::Vector2d>& pol
   const int n = static_cast<int>(polygon.size());
   if (n < 3 || z.IsEmpty()) return out;
   for (double zz : {z.lo, z.hi}) {
-    for (const Eigen::Vector2d& p : polygon) out.vertices_.push_back(X_WF * Eigen::Vector3d(p.x(), p.y(), zz));
+    for (const Eigen::Vector2d& p : polygon)
+      out.vertices_.push_back(X_WF * Eigen::Vector3d(p.x(), p.y(), zz));
   }
   const Eigen::Vector3d up = X_WF.rotation().col(2);
   auto face = [&](std::vector<int> loop, const Eigen::Vector3d& normal) {
@@ -54,7 +55,8 @@ ConvexPolyhedron ConvexPolyhedron::Prism(const std::vector<Eigen::Vector2d>& pol
   face(top, up);
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
-    const Eigen::Vector2d e = polygon[static_cast<std::size_t>(j)] - polygon[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d e =
+        polygon[static_cast<std::size_t>(j)] - polygon[static_cast<std::size_t>(i)];
     const Eigen::Vector3d n_F = Eigen::Vector3d(e.y(), -e.x(), 0).normalized();
     face({i, j, j + n, i + n}, X_WF.rotation() * n_F);
   }
@@ -70,9 +72,10 @@ ConvexPolyhedron ConvexPolyhedron::FromBox(const Box3& box, const RigidTransform
 
 ConvexPolyhedron ConvexPolyhedron::FromPrimitive(const Primitive& prim, const RigidTransform& X_WC,
                                                  PolygonFit fit) {
-  if (!prim.is_cylindrical()) return FromBox(Box3::Around(Eigen::Vector3d::Zero(), prim.size / 2), X_WC);
-  return Prism(CylinderPolygon(prim.radius, prim.sides, fit),
-               {-prim.length / 2, prim.length / 2}, X_WC);
+  if (!prim.is_cylindrical())
+    return FromBox(Box3::Around(Eigen::Vector3d::Zero(), prim.size / 2), X_WC);
+  return Prism(CylinderPolygon(prim.radius, prim.sides, fit), {-prim.length / 2, prim.length / 2},
+               X_WC);
 }
 
 ConvexPolyhedron ConvexPolyhedron::FromPlanes(const std::vector<Plane>& planes, const Box3& bound) {
@@ -112,8 +115,9 @@ std::vector<Eigen::Vector3d> ConvexPolyhedron::EdgeDirections() const {
   std::vector<Eigen::Vector3d> out;
   for (const PolyFace& f : faces_) {
     for (std::size_t i = 0; i < f.loop.size(); ++i) {
-      const Eigen::Vector3d e = vertices_[static_cast<std::size_t>(f.loop[(i + 1) % f.loop.size()])] -
-                                vertices_[static_cast<std::size_t>(f.loop[i])];
+      const Eigen::Vector3d e =
+          vertices_[static_cast<std::size_t>(f.loop[(i + 1) % f.loop.size()])] -
+          vertices_[static_cast<std::size_t>(f.loop[i])];
       if (e.norm() < 1e-12) continue;
       const Eigen::Vector3d d = e.normalized();
       bool known = false;
@@ -161,8 +165,9 @@ ConvexPolyhedron ConvexPolyhedron::Clipped(const Plane& hs) const {
     if (it != cuts.end()) return it->second;
     const double t = dist[static_cast<std::size_t>(a)] /
                      (dist[static_cast<std::size_t>(a)] - dist[static_cast<std::size_t>(b)]);
-    const Eigen::Vector3d p = vertices_[static_cast<std::size_t>(a)] +
-                              t * (vertices_[static_cast<std::size_t>(b)] - vertices_[static_cast<std::size_t>(a)]);
+    const Eigen::Vector3d p =
+        vertices_[static_cast<std::size_t>(a)] +
+        t * (vertices_[static_cast<std::size_t>(b)] - vertices_[static_cast<std::size_t>(a)]);
     const int index = static_cast<int>(out.vertices_.size());
     out.vertices_.push_back(p);
     cuts.emplace(key, index);

@@ -1,8 +1,8 @@
 #include "engine/spatial/cylindrical.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "engine/common/units.h"
 #include "engine/spatial/planar_hull.h"
@@ -96,7 +96,8 @@ Box3 AnnulusSection::BoundingBox() const {
   // Extreme directions crossed by the arc, at the outer radius.
   for (int k = 0; k < 8; ++k) {
     const double t = k * kPi / 2;
-    if (theta.Contains(t, kTwoPi)) box = box.Hull(Eigen::Vector3d(r.hi * std::cos(t), r.hi * std::sin(t), z.lo));
+    if (theta.Contains(t, kTwoPi))
+      box = box.Hull(Eigen::Vector3d(r.hi * std::cos(t), r.hi * std::sin(t), z.lo));
   }
   box.lo.z() = z.lo;
   box.hi.z() = z.hi;
@@ -144,8 +145,8 @@ std::vector<AnnulusSection> SectionsOf(const ConvexPolyhedron& poly_W, const Rig
   return out;
 }
 
-std::vector<ConvexPolyhedron> EnclosingPolyhedra(const AnnulusSection& s, const RigidTransform& X_WA,
-                                                 double max_arc) {
+std::vector<ConvexPolyhedron> EnclosingPolyhedra(const AnnulusSection& s,
+                                                 const RigidTransform& X_WA, double max_arc) {
   std::vector<ConvexPolyhedron> out;
   if (s.IsEmpty()) return out;
   const int pieces = std::max(1, static_cast<int>(std::ceil(s.theta.width / max_arc - 1e-12)));
@@ -173,9 +174,9 @@ std::vector<ConvexPolyhedron> EnclosingPolyhedra(const AnnulusSection& s, const 
       const Eigen::Vector2d dir = at(1.0, t0);
       const Eigen::Vector2d nrm(-dir.y(), dir.x());
       const double e = 1e-9;
-      out.push_back(ConvexPolyhedron::Prism(
-          {s.r.lo * dir - e * nrm, s.r.hi * dir - e * nrm, s.r.hi * dir + e * nrm, s.r.lo * dir + e * nrm},
-          s.z, X_WA));
+      out.push_back(ConvexPolyhedron::Prism({s.r.lo * dir - e * nrm, s.r.hi * dir - e * nrm,
+                                             s.r.hi * dir + e * nrm, s.r.lo * dir + e * nrm},
+                                            s.z, X_WA));
       continue;
     }
     out.push_back(ConvexPolyhedron::Prism(hull, s.z, X_WA));

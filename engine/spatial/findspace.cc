@@ -114,7 +114,8 @@ FindSpace3DResult FindSpaceStrips3D(const Box3& region, const std::vector<Box3>&
     // Merge the slices: every obstacle meeting the group, projected on the bottom plane.
     std::vector<Box2> projected;
     for (const Box3& o : obs) {
-      if (o.lo.z() < z1 && o.hi.z() > z0) projected.push_back(Box2({o.lo.x(), o.lo.y()}, {o.hi.x(), o.hi.y()}));
+      if (o.lo.z() < z1 && o.hi.z() > z0)
+        projected.push_back(Box2({o.lo.x(), o.lo.y()}, {o.hi.x(), o.hi.y()}));
     }
     const FindSpace2DResult r2 = FindSpaceStrips2D(region2, projected, target.head<2>());
     for (const Box2& a : r2.areas) {
@@ -138,7 +139,8 @@ template <int D>
 BoxSetN<D> FreeCenterPositions(const BoxN<D>& region, const std::vector<BoxN<D>>& obstacles,
                                const std::vector<BoxN<D>>& targets) {
   BoxN<D> inside = region;
-  for (const BoxN<D>& t : targets) inside = inside.Intersect(BoxN<D>(region.lo - t.lo, region.hi - t.hi));
+  for (const BoxN<D>& t : targets)
+    inside = inside.Intersect(BoxN<D>(region.lo - t.lo, region.hi - t.hi));
   if (inside.IsEmpty()) return {};
   std::vector<BoxN<D>> grown;
   for (const BoxN<D>& o : obstacles) {
@@ -146,7 +148,7 @@ BoxSetN<D> FreeCenterPositions(const BoxN<D>& region, const std::vector<BoxN<D>>
   }
   BoxSetN<D> free(inside);
   for (const BoxN<D>& g : grown) {
-    free = free.Subtract(g);
+    free = free.SubtractOpen(g);
     if (free.IsEmpty()) break;
   }
   return free;
@@ -157,18 +159,17 @@ BoxSet3 CollisionFreeCenters(const BoxSet3& candidates, const std::vector<Box3>&
   BoxSet3 free = candidates;
   for (const Box3& o : obstacles) {
     for (const Box3& t : targets) {
-      free = free.Subtract(Box3(o.lo - t.hi, o.hi - t.lo));
+      free = free.SubtractOpen(Box3(o.lo - t.hi, o.hi - t.lo));
       if (free.IsEmpty()) return free;
     }
   }
   return free;
 }
 
-std::vector<RotatedPlacements> FindSpaceWithRotations(const Box3& region_F, const RigidTransform& X_WF,
-                                                      const std::vector<ConvexPolyhedron>& obstacles_W,
-                                                      const Eigen::Vector3d& target_size,
-                                                      std::vector<double> angles,
-                                                      const CoverOptions& cover) {
+std::vector<RotatedPlacements> FindSpaceWithRotations(
+    const Box3& region_F, const RigidTransform& X_WF,
+    const std::vector<ConvexPolyhedron>& obstacles_W, const Eigen::Vector3d& target_size,
+    std::vector<double> angles, const CoverOptions& cover) {
   const Eigen::Vector3d z_W = X_WF.rotation().col(2);
   if (angles.empty()) {
     for (int k = 0; k < 36; ++k) angles.push_back(k * kPi / 36);
@@ -197,7 +198,8 @@ std::vector<RotatedPlacements> FindSpaceWithRotations(const Box3& region_F, cons
     r.X_WR = RigidTransform(RotationAbout(z_W, angle) * X_WF.rotation(), c_W);
     // The region's bounding box in R, with what lies outside the region turned into obstacles.
     const Box3 bounds_R = region_W.BoundingBoxIn(r.X_WR.inverse());
-    std::vector<ConvexPolyhedron> blocked = ConvexPolyhedron::FromBox(bounds_R, r.X_WR).Subtract(region_W);
+    std::vector<ConvexPolyhedron> blocked =
+        ConvexPolyhedron::FromBox(bounds_R, r.X_WR).Subtract(region_W);
     blocked.insert(blocked.end(), obstacles_W.begin(), obstacles_W.end());
     std::vector<Box3> obstacles_R;
     for (const ConvexPolyhedron& o : blocked) {
@@ -212,7 +214,9 @@ std::vector<RotatedPlacements> FindSpaceWithRotations(const Box3& region_F, cons
 
 template BoxSet2 CenterRanges(const std::vector<Box2>&, const Box2&);
 template BoxSet3 CenterRanges(const std::vector<Box3>&, const Box3&);
-template BoxSet2 FreeCenterPositions(const Box2&, const std::vector<Box2>&, const std::vector<Box2>&);
-template BoxSet3 FreeCenterPositions(const Box3&, const std::vector<Box3>&, const std::vector<Box3>&);
+template BoxSet2 FreeCenterPositions(const Box2&, const std::vector<Box2>&,
+                                     const std::vector<Box2>&);
+template BoxSet3 FreeCenterPositions(const Box3&, const std::vector<Box3>&,
+                                     const std::vector<Box3>&);
 
 }  // namespace lama::spatial

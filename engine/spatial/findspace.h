@@ -30,9 +30,9 @@
 namespace lama::spatial {
 
 struct FindSpace2DResult {
-  std::vector<Box2> areas;              // free areas at least the target's size (may overlap)
-  std::vector<double> strip_edges;      // x coordinates of the strips' sides (Fig 3.8)
-  int groups = 0;                       // groups of strips merged
+  std::vector<Box2> areas;          // free areas at least the target's size (may overlap)
+  std::vector<double> strip_edges;  // x coordinates of the strips' sides (Fig 3.8)
+  int groups = 0;                   // groups of strips merged
 };
 
 FindSpace2DResult FindSpaceStrips2D(const Box2& region, const std::vector<Box2>& obstacles,
@@ -66,9 +66,9 @@ BoxSet3 CollisionFreeCenters(const BoxSet3& candidates, const std::vector<Box3>&
 
 // FINDSPACE admitting rotations of the target about the region frame's z.
 struct RotatedPlacements {
-  double angle = 0.0;         // rotation of the target about F's z (rad)
-  RigidTransform X_WR;        // the frame the ranges are in: F turned by `angle` about its z
-  BoxSet3 centers_R;          // the target's center positions, in R
+  double angle = 0.0;   // rotation of the target about F's z (rad)
+  RigidTransform X_WR;  // the frame the ranges are in: F turned by `angle` about its z
+  BoxSet3 centers_R;    // the target's center positions, in R
 };
 // `region_F` is a box in F (X_WF); obstacles are convex polyhedra in W; the target is a box of
 // `target_size` centered on its center, and is tried at each of `angles` (default: every 5
@@ -76,8 +76,8 @@ struct RotatedPlacements {
 // obstacles are covered from outside by aligned boxes and the region from inside, so every range
 // returned is free.
 std::vector<RotatedPlacements> FindSpaceWithRotations(
-    const Box3& region_F, const RigidTransform& X_WF, const std::vector<ConvexPolyhedron>& obstacles_W,
-    const Eigen::Vector3d& target_size, std::vector<double> angles = {},
-    const CoverOptions& cover = {});
+    const Box3& region_F, const RigidTransform& X_WF,
+    const std::vector<ConvexPolyhedron>& obstacles_W, const Eigen::Vector3d& target_size,
+    std::vector<double> angles = {}, const CoverOptions& cover = {});
 
 }  // namespace lama::spatial

@@ -25,7 +25,8 @@ std::vector<Eigen::Vector3d> ArcStage(const std::vector<Eigen::Vector3d>& points
     const Eigen::Vector3d perp = v - par;
     for (int k = 0; k <= pieces; ++k) {
       out.push_back(pivot + par + RotationAbout(axis, range.lo + k * w) * perp);
-      if (k < pieces) out.push_back(pivot + par + grow * (RotationAbout(axis, range.lo + (k + 0.5) * w) * perp));
+      if (k < pieces)
+        out.push_back(pivot + par + grow * (RotationAbout(axis, range.lo + (k + 0.5) * w) * perp));
     }
   }
   return out;
@@ -71,11 +72,20 @@ RigidTransform PoseUncertainty::Perturbation(const Eigen::Vector3d& pivot, const
   return RigidTransform(R, pivot + t - R * pivot);
 }
 
+// Many points (a volume turned about two axes) are replaced by the vertices of a polyhedron
+// enclosing them, which keeps the next stage small and the result conservative.
+std::vector<Eigen::Vector3d> Thinned(std::vector<Eigen::Vector3d> points) {
+  constexpr std::size_t kMaxPoints = 400;
+  if (points.size() <= kMaxPoints) return points;
+  return ConvexPolyhedron::Enclosing(points, LatticeDirections()).vertices();
+}
+
 std::vector<Eigen::Vector3d> RotationVolumePoints(const std::vector<Eigen::Vector3d>& points,
                                                   const Eigen::Vector3d& pivot,
                                                   const PoseUncertainty& u) {
-  std::vector<Eigen::Vector3d> p = ArcStage(points, pivot, Eigen::Vector3d::UnitX(), u.rot_x);
-  p = ArcStage(p, pivot, Eigen::Vector3d::UnitY(), u.rot_y);
+  std::vector<Eigen::Vector3d> p =
+      Thinned(ArcStage(points, pivot, Eigen::Vector3d::UnitX(), u.rot_x));
+  p = Thinned(ArcStage(p, pivot, Eigen::Vector3d::UnitY(), u.rot_y));
   return ArcStage(p, pivot, Eigen::Vector3d::UnitZ(), u.rot_z);
 }
 
@@ -86,12 +96,15 @@ ConvexPolyhedron InteractionVolume(const ConvexPolyhedron& poly, const Eigen::Ve
   std::vector<Eigen::Vector3d> normals = LatticeDirections();
   // The object's face normals turned to the ends and middle of the ranges.
   for (double fa : {0.0, 0.5, 1.0}) {
-    const Eigen::Matrix3d R = RotationFromAngles(u.rot_x.lo + fa * u.rot_x.Length(),
-                                                 u.rot_y.lo + fa * u.rot_y.Length(),
-                                                 u.rot_z.lo + fa * u.rot_z.Length());
+    const Eigen::Matrix3d R =
+        RotationFromAngles(u.rot_x.lo + fa * u.rot_x.Length(), u.rot_y.lo + fa * u.rot_y.Length(),
+                           u.rot_z.lo + fa * u.rot_z.Length());
     for (const PolyFace& f : poly.faces()) normals.push_back(R * f.plane.normal);
-    // Edges against the translation box's edges: the side facets of a Minkowski sum.
-    for (const Eigen::Vector3d& e : poly.EdgeDirections()) {
+    // Edges against the translation box's edges: the side facets of a Minkowski sum (for a
+    // polyhedron with many edge directions, the first few; any normals keep it conservative).
+    std::vector<Eigen::Vector3d> edges = poly.EdgeDirections();
+    if (edges.size() > 24) edges.resize(24);
+    for (const Eigen::Vector3d& e : edges) {
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d n = (R * e).cross(Eigen::Vector3d::Unit(k));
         if (n.norm() > 1e-9) {
@@ -105,7 +118,8 @@ ConvexPolyhedron InteractionVolume(const ConvexPolyhedron& poly, const Eigen::Ve
   std::vector<Plane> planes;
   Box3 bound;
   for (const Eigen::Vector3d& p : points) bound = bound.Hull(p);
-  bound = bound.Plus(u.translation).Dilated(Eigen::Vector3d(u.xy_radius, u.xy_radius, 0)).Dilated(1e-9);
+  bound =
+      bound.Plus(u.translation).Dilated(Eigen::Vector3d(u.xy_radius, u.xy_radius, 0)).Dilated(1e-9);
   for (const Eigen::Vector3d& n_raw : normals) {
     const Eigen::Vector3d n = n_raw.normalized();
     double d = -std::numeric_limits<double>::infinity();
@@ -123,7 +137,8 @@ SpatialObject InteractionVolumeObject(const SpatialObject& object, const RigidTr
   out.part = object.part;
   const RigidTransform X_BW = X_WB.inverse();
   const Eigen::Vector3d pivot_B = X_BW * pivot_W;
-  const bool turns_x_or_y = !(u.rot_x.IsPoint() && u.rot_x.lo == 0) || !(u.rot_y.IsPoint() && u.rot_y.lo == 0);
+  const bool turns_x_or_y =
+      !(u.rot_x.IsPoint() && u.rot_x.lo == 0) || !(u.rot_y.IsPoint() && u.rot_y.lo == 0);
   const bool turns_z = !(u.rot_z.IsPoint() && u.rot_z.lo == 0);
   for (std::size_t s = 0; s < object.solids.size(); ++s) {
     const Solid& solid = object.solids[s];
@@ -138,17 +153,20 @@ SpatialObject InteractionVolumeObject(const SpatialObject& object, const RigidTr
       const Eigen::Vector3d a_B = X_BW.RotateVector(c.axis_W);
       const Eigen::Vector3d c_B = X_BW * c.center_W;
       const Eigen::Vector3d off = c_B - pivot_B;
-      const bool spins_in_place = std::abs(std::abs(a_B.z()) - 1) < 1e-12 && std::hypot(off.x(), off.y()) < 1e-12;
+      const bool spins_in_place =
+          std::abs(std::abs(a_B.z()) - 1) < 1e-12 && std::hypot(off.x(), off.y()) < 1e-12;
       if (!turns_z || spins_in_place) {
         const Eigen::Vector3d center = u.translation.Center();
         double radial = 0, axial = 0;
-        for (const Eigen::Vector3d& corner : Corners(Box3::Around(Eigen::Vector3d::Zero(), u.translation.HalfSize()))) {
+        for (const Eigen::Vector3d& corner :
+             Corners(Box3::Around(Eigen::Vector3d::Zero(), u.translation.HalfSize()))) {
           radial = std::max(radial, (corner - a_B * a_B.dot(corner)).norm());
           axial = std::max(axial, std::abs(a_B.dot(corner)));
         }
         radial += u.xy_radius;
         axial += u.xy_radius * std::hypot(a_B.x(), a_B.y());
-        const Primitive fat = Primitive::Cylinder(c.radius + radial, 2 * (c.half_length + axial), false, 8);
+        const Primitive fat =
+            Primitive::Cylinder(c.radius + radial, 2 * (c.half_length + axial), false, 8);
         Eigen::Matrix3d R = MinimalRotation(Eigen::Vector3d::UnitZ(), c.axis_W);
         const RigidTransform X_WC(R, c.center_W + X_WB.RotateVector(center));
         Solid fat_solid = MakeSolid(iv.label, solid.component, fat, X_WC);

@@ -28,7 +28,7 @@ namespace lama::spatial {
 // A pose of the range: X_B(delta) = Trans(pivot + t) * Rz(c) Ry(b) Rx(a) * Trans(-pivot) * X_B.
 struct PoseUncertainty {
   Box3 translation = Box3::Point(Eigen::Vector3d::Zero());  // in B (in)
-  double xy_radius = 0.0;                                  // in
+  double xy_radius = 0.0;                                   // in
   Interval rot_x = Interval::Point(0.0);
   Interval rot_y = Interval::Point(0.0);
   Interval rot_z = Interval::Point(0.0);

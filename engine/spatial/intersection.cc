@@ -1,8 +1,8 @@
 #include "engine/spatial/intersection.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace lama::spatial {
 namespace {
@@ -31,9 +31,10 @@ IntersectionStats& IntersectionStats::operator+=(const IntersectionStats& o) {
 }
 
 std::string IntersectionStats::ToString() const {
-  return fmt::format("{} intersection queries, {} tree nodes visited, {} solid pairs clipped, {} "
-                     "intersection volumes",
-                     queries, bvh_nodes_visited, pair_tests, volumes_found);
+  return fmt::format(
+      "{} intersection queries, {} tree nodes visited, {} solid pairs clipped, {} "
+      "intersection volumes",
+      queries, bvh_nodes_visited, pair_tests, volumes_found);
 }
 
 Box3 IntersectionReport::Bounds() const {
@@ -78,16 +79,17 @@ std::vector<ConvexPolyhedron> PartsOutsideCoaxialHole(const Solid& c, const Hole
   return out;
 }
 
-std::vector<ConvexPolyhedron> IntersectSolids(const SpatialObject& a, int ia, const SpatialObject& b,
-                                              int ib, double inflate, bool holes) {
+std::vector<ConvexPolyhedron> IntersectSolids(const SpatialObject& a, int ia,
+                                              const SpatialObject& b, int ib, double inflate,
+                                              bool holes) {
   const Solid& sa = a.solids[static_cast<std::size_t>(ia)];
   const Solid& sb = b.solids[static_cast<std::size_t>(ib)];
   if (!sa.aabb_W.Dilated(std::max(0.0, inflate)).Overlaps(sb.aabb_W)) return {};
   std::vector<ConvexPolyhedron> pa{sa.poly_W};
   std::vector<ConvexPolyhedron> pb{sb.poly_W};
   // A cylinder inside a coaxial hole of the other object: keep only its parts beyond the hole.
-  auto coaxial = [&](const Solid& cyl, std::vector<ConvexPolyhedron>* pieces, const SpatialObject& host,
-                     const Solid& host_solid) {
+  auto coaxial = [&](const Solid& cyl, std::vector<ConvexPolyhedron>* pieces,
+                     const SpatialObject& host, const Solid& host_solid) {
     if (!holes || !cyl.cylinder) return;
     for (int h : host_solid.holes) {
       const Hole& hole = host.holes[static_cast<std::size_t>(h)];

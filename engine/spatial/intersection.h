@@ -37,7 +37,7 @@ struct IntersectOptions {
   // hair so that faces merely touching (AGAINST, an object resting on the table) do not count.
   // A positive value also reports near misses ("avoid close calls", IV.7.1).
   double inflate = -1e-9;
-  std::vector<int> ignore_objects;     // world objects left out (the held part, the part itself)
+  std::vector<int> ignore_objects;      // world objects left out (the held part, the part itself)
   std::vector<SolidRef> ignore_solids;  // single solids left out (the grasped component, IV.4)
   bool holes = true;                    // false: holes ignored, as III.3.1 does for volumes
   bool stop_at_first = false;           // a yes/no query: stop at the first intersection
@@ -77,8 +77,9 @@ IntersectionReport Intersect(const SpatialWorld& world, const SpatialObject& que
 
 // The exact material shared by solid `ia` of `a` and solid `ib` of `b`, holes of both subtracted:
 // convex pieces in W (empty when they share no volume). `inflate` grows b's solid.
-std::vector<ConvexPolyhedron> IntersectSolids(const SpatialObject& a, int ia, const SpatialObject& b,
-                                              int ib, double inflate = -1e-9, bool holes = true);
+std::vector<ConvexPolyhedron> IntersectSolids(const SpatialObject& a, int ia,
+                                              const SpatialObject& b, int ib,
+                                              double inflate = -1e-9, bool holes = true);
 
 // When the true cylinder `c` lies inside the true hole `h` over the hole's length, the convex
 // pieces of c's polyhedron beyond the hole's two ends (the rest of c is inside the hole);

@@ -80,7 +80,8 @@ SpatialObject SweepTranslation(const SpatialObject& object, const Eigen::Vector3
       channel = Parallel(hole.cylinder->axis_W, u);
     } else {
       const std::vector<Eigen::Vector3d> dirs = hole.poly_W.EdgeDirections();
-      for (const Eigen::Vector3d& e : dirs) channel = channel || (dirs.size() == 3 && Parallel(e, u));
+      for (const Eigen::Vector3d& e : dirs)
+        channel = channel || (dirs.size() == 3 && Parallel(e, u));
     }
     if (!channel || len == 0) continue;
     Hole swept = hole;

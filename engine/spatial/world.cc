@@ -98,7 +98,8 @@ void AssignHoles(SpatialObject* object) {
   for (Solid& s : object->solids) {
     s.holes.clear();
     for (std::size_t h = 0; h < object->holes.size(); ++h) {
-      if (s.aabb_W.OverlapsInterior(object->holes[h].aabb_W)) s.holes.push_back(static_cast<int>(h));
+      if (s.aabb_W.OverlapsInterior(object->holes[h].aabb_W))
+        s.holes.push_back(static_cast<int>(h));
     }
   }
 }
@@ -127,7 +128,8 @@ SpatialObject BoxObject(std::string name, ObjectKind kind, const Eigen::Vector3d
   SpatialObject obj;
   obj.name = std::move(name);
   obj.kind = kind;
-  obj.solids.push_back(MakeSolid(obj.name, -1, Primitive::Cuboid(size.x(), size.y(), size.z()), X_WB));
+  obj.solids.push_back(
+      MakeSolid(obj.name, -1, Primitive::Cuboid(size.x(), size.y(), size.z()), X_WB));
   return obj;
 }
 
@@ -199,7 +201,8 @@ int SpatialWorld::Find(std::string_view name) const {
 
 int SpatialWorld::FindPart(int part) const {
   for (std::size_t i = 0; i < objects_.size(); ++i) {
-    if (objects_[i].kind == ObjectKind::kPart && objects_[i].part == part) return static_cast<int>(i);
+    if (objects_[i].kind == ObjectKind::kPart && objects_[i].part == part)
+      return static_cast<int>(i);
   }
   return -1;
 }
@@ -211,14 +214,16 @@ SpatialWorld SpatialWorld::With(SpatialObject extra) const {
 }
 
 long long SpatialWorld::Candidates(const Box3& box_W, std::vector<std::pair<int, int>>* out) const {
-  return tree_.Query(box_W, [&](int item) { out->push_back(entries_[static_cast<std::size_t>(item)]); });
+  return tree_.Query(box_W,
+                     [&](int item) { out->push_back(entries_[static_cast<std::size_t>(item)]); });
 }
 
 SpatialWorld BuildSceneWorld(const SceneModel& scene, const ScenePoses& poses,
                              const WorldOptions& options) {
   std::vector<SpatialObject> objects;
   if (options.table) {
-    objects.push_back(BoxObject("TABLE", ObjectKind::kTable, scene.table.size, scene.table.X_T_box()));
+    objects.push_back(
+        BoxObject("TABLE", ObjectKind::kTable, scene.table.size, scene.table.X_T_box()));
   }
   if (options.vise && scene.vise) {
     const Vise& v = *scene.vise;

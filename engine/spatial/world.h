@@ -34,11 +34,11 @@ struct CylinderShape {
 
 // A convex positive volume.
 struct Solid {
-  std::string label;       // "PISTON BODY", "HAND FINGER+", "SWEPT HAND WRIST"
-  int component = -1;      // index of the component in its part, or -1
-  ConvexPolyhedron poly_W;  // conservative polyhedral model (contains the solid)
+  std::string label;                      // "PISTON BODY", "HAND FINGER+", "SWEPT HAND WRIST"
+  int component = -1;                     // index of the component in its part, or -1
+  ConvexPolyhedron poly_W;                // conservative polyhedral model (contains the solid)
   std::optional<CylinderShape> cylinder;  // the exact shape when it is a cylinder
-  std::vector<int> holes;  // indices into the object's holes that cut this solid
+  std::vector<int> holes;                 // indices into the object's holes that cut this solid
   Box3 aabb_W;
   int source = -1;  // a derived volume (swept, interaction): the solid it was made from
 };

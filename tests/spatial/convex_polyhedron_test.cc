@@ -24,7 +24,8 @@ TEST(ConvexPolyhedronTest, ClippingABoxByAPlaneKeepsTheRightVolume) {
   const ConvexPolyhedron half = box.Clipped({Eigen::Vector3d(1, 1, 1).normalized(), 0.0});
   EXPECT_NEAR(half.Volume(), 4.0, 1e-12);
   // A corner cut: x + y + z <= 2 removes a tetrahedron of volume 1/6.
-  const ConvexPolyhedron cut = box.Clipped({Eigen::Vector3d(1, 1, 1).normalized(), 2 / std::sqrt(3.0)});
+  const ConvexPolyhedron cut =
+      box.Clipped({Eigen::Vector3d(1, 1, 1).normalized(), 2 / std::sqrt(3.0)});
   EXPECT_NEAR(cut.Volume(), 8.0 - 1.0 / 6.0, 1e-12);
   EXPECT_EQ(cut.faces().size(), 7u);
   // Touching from outside leaves nothing; a plane beyond leaves everything.
@@ -77,8 +78,9 @@ TEST(ConvexPolyhedronTest, IntersectionOfRotatedBoxesContainsSampledCommonPoints
 
 TEST(ConvexPolyhedronTest, SubtractGivesDisjointPiecesOfTheDifference) {
   const ConvexPolyhedron a = ConvexPolyhedron::FromBox({{0, 0, 0}, {2, 2, 2}});
-  const ConvexPolyhedron h = ConvexPolyhedron::FromPrimitive(
-      Primitive::Cylinder(0.5, 4.0, true), RigidTransform(Eigen::Vector3d(1, 1, 1)), PolygonFit::kInner);
+  const ConvexPolyhedron h =
+      ConvexPolyhedron::FromPrimitive(Primitive::Cylinder(0.5, 4.0, true),
+                                      RigidTransform(Eigen::Vector3d(1, 1, 1)), PolygonFit::kInner);
   const std::vector<ConvexPolyhedron> pieces = a.Subtract(h);
   double v = 0;
   for (const auto& p : pieces) v += p.Volume();

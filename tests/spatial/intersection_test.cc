@@ -37,7 +37,8 @@ Part RandomPart(std::mt19937& rng, const std::string& name) {
   }
   if (coin(rng)) {
     part.components.push_back(Comp("B", Primitive::Cylinder(0.15, 0.6),
-                                   RigidTransform(RotationY(kPi / 2), Eigen::Vector3d(0.3, 0, 0)), 0));
+                                   RigidTransform(RotationY(kPi / 2), Eigen::Vector3d(0.3, 0, 0)),
+                                   0));
   }
   if (coin(rng)) {
     // A through-hole along the first solid's z.
@@ -49,7 +50,8 @@ Part RandomPart(std::mt19937& rng, const std::string& name) {
 RigidTransform RandomPose(std::mt19937& rng, double spread) {
   std::uniform_real_distribution<double> a(-kPi, kPi);
   std::uniform_real_distribution<double> p(-spread, spread);
-  return RigidTransform(RotationFromAngles(a(rng), a(rng), a(rng)), Eigen::Vector3d(p(rng), p(rng), p(rng)));
+  return RigidTransform(RotationFromAngles(a(rng), a(rng), a(rng)),
+                        Eigen::Vector3d(p(rng), p(rng), p(rng)));
 }
 
 TEST(IntersectionTest, BoxesContainEverySampledPointOfTheTrueIntersection) {
@@ -105,12 +107,15 @@ TEST(IntersectionTest, ApartObjectsDoNotIntersect) {
   }
   // Aligned cuboids a hair apart, and exactly touching (an AGAINST): nothing.
   const SpatialObject c1 = BoxObject("C1", ObjectKind::kFixture, {1, 1, 1}, {});
-  const SpatialObject c2 = BoxObject("C2", ObjectKind::kFixture, {1, 1, 1}, RigidTransform(Eigen::Vector3d(1 + 1e-6, 0.3, 0)));
-  const SpatialObject c3 = BoxObject("C3", ObjectKind::kFixture, {1, 1, 1}, RigidTransform(Eigen::Vector3d(1, 0.3, 0.2)));
+  const SpatialObject c2 = BoxObject("C2", ObjectKind::kFixture, {1, 1, 1},
+                                     RigidTransform(Eigen::Vector3d(1 + 1e-6, 0.3, 0)));
+  const SpatialObject c3 = BoxObject("C3", ObjectKind::kFixture, {1, 1, 1},
+                                     RigidTransform(Eigen::Vector3d(1, 0.3, 0.2)));
   EXPECT_TRUE(Intersect(SpatialWorld({c2}), c1).empty());
   EXPECT_TRUE(Intersect(SpatialWorld({c3}), c1).empty());
   // Overlapping by 0.01: one volume, exact (up to the default inflate of -1e-9 in).
-  const SpatialObject c4 = BoxObject("C4", ObjectKind::kFixture, {1, 1, 1}, RigidTransform(Eigen::Vector3d(0.99, 0.3, 0)));
+  const SpatialObject c4 = BoxObject("C4", ObjectKind::kFixture, {1, 1, 1},
+                                     RigidTransform(Eigen::Vector3d(0.99, 0.3, 0)));
   const IntersectionReport r = Intersect(SpatialWorld({c4}), c1);
   ASSERT_EQ(r.volumes.size(), 1u);
   EXPECT_NEAR(r.volumes[0].volume, 0.01 * 0.7 * 1.0, 1e-8);
@@ -201,8 +206,8 @@ TEST(IntersectionSceneTest, TheHandAboveThePistonMeetsItOnlyWhenLowered) {
   ASSERT_EQ(r.volumes.size(), 2u);
   for (const IntersectionVolume& v : r.volumes) {
     EXPECT_EQ(v.world_label, "PISTON BODY");
-    EXPECT_NEAR(v.box_G.lo.z(), 0.0, 1e-9);   // the finger tips
-    EXPECT_NEAR(v.box_G.hi.z(), 0.2, 1e-9);   // the piston's top
+    EXPECT_NEAR(v.box_G.lo.z(), 0.0, 1e-9);  // the finger tips
+    EXPECT_NEAR(v.box_G.hi.z(), 0.2, 1e-9);  // the piston's top
     EXPECT_NEAR(std::min(std::abs(v.box_G.lo.x()), std::abs(v.box_G.hi.x())), 0.2, 1e-9);
   }
 }

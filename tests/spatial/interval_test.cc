@@ -68,7 +68,8 @@ TEST(AngleSetTest, ArcsWrapAroundZero) {
 TEST(AngleSetTest, HalfTurnSymmetryOfTheHand) {
   // IV.4.2: a hand at theta and at theta + pi is the same grasp, so an obstacle blocking
   // [200, 220] degrees blocks [20, 40] degrees of the half circle.
-  const AngleSet blocked = AngleSet::Arc(Degrees(200), Degrees(20)).Union(AngleSet::Arc(Degrees(90), Degrees(10)));
+  const AngleSet blocked =
+      AngleSet::Arc(Degrees(200), Degrees(20)).Union(AngleSet::Arc(Degrees(90), Degrees(10)));
   const AngleSet folded = blocked.ModHalfTurn();
   EXPECT_DOUBLE_EQ(folded.period(), kPi);
   EXPECT_TRUE(folded.Contains(Degrees(30)));
