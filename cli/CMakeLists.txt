@@ -7,3 +7,7 @@ lama_library(lama_cli_lib
 add_executable(lama main.cc)
 target_link_libraries(lama PRIVATE lama_cli_lib)
 set_target_properties(lama PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# lama where (issue #5): constraint ranges for users writing scenes.
+target_sources(lama_cli_lib PRIVATE cmd_where.cc)
+target_link_libraries(lama_cli_lib PUBLIC lama_constraint_ranges)

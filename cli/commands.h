@@ -10,5 +10,6 @@ namespace lama::cli {
 using Runner = std::function<int()>;
 
 void RegisterCheck(CLI::App& app, Runner* run);
+void RegisterWhere(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   Runner run;
   RegisterCheck(app, &run);
+  RegisterWhere(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

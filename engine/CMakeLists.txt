@@ -24,3 +24,9 @@ lama_library(lama_spatial
           spatial/cylindrical.cc spatial/swept_volume.cc spatial/interaction_volume.cc
           spatial/aligned_cover.cc spatial/findspace.cc spatial/contacts.cc
   DEPS lama_model fmt::fmt)
+
+# Constraints turned into position and orientation ranges (issue #5, thesis III.2-III.5).
+lama_library(lama_constraint_ranges
+  SOURCES constraints/constraint_expr.cc constraints/orientation_range.cc constraints/repertoire.cc
+          constraints/range_solver.cc
+  DEPS lama_spatial lama_reader fmt::fmt)

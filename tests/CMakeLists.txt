@@ -29,3 +29,8 @@ lama_test(spatial_test LABEL spatial
           spatial/intersection_test.cc spatial/swept_volume_test.cc
           spatial/interaction_volume_test.cc spatial/findspace_test.cc spatial/contacts_test.cc
   DEPS lama_spatial)
+
+# Constraint ranges (issue #5): the solver, and `lama where` end to end.
+lama_test(constraints_test LABEL constraints
+  SOURCES constraints/range_solver_test.cc
+  DEPS lama_constraint_ranges lama_goal lama_model)

@@ -106,6 +106,12 @@ AngleSet AngleSet::Shifted(double delta) const {
   return out;
 }
 
+AngleSet AngleSet::Mirrored() const {
+  AngleSet out(period_);
+  for (const AngleInterval& a : Arcs()) out = out.Union(Arc(-a.end(), a.width, period_));
+  return out;
+}
+
 AngleSet AngleSet::Dilated(double r) const {
   LAMA_CHECK(r >= 0);
   AngleSet out(period_);

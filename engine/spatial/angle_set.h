@@ -54,6 +54,8 @@ class AngleSet {
   AngleSet Complement() const;
   // Every angle moved by `delta`.
   AngleSet Shifted(double delta) const;
+  // Every angle negated (the same turns about the reversed axis).
+  AngleSet Mirrored() const;
   // Each arc grown by `r` at both ends (r >= 0).
   AngleSet Dilated(double r) const;
   // A set of blocked directions (period 2*pi) folded onto the symmetric hand's half circle: angle

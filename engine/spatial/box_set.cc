@@ -1,5 +1,6 @@
 #include "engine/spatial/box_set.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lama::spatial {
@@ -99,8 +100,30 @@ BoxSetN<D>::BoxSetN(const Box& box) {
 template <int D>
 BoxSetN<D> BoxSetN<D>::FromBoxes(const std::vector<Box>& boxes) {
   BoxSetN out;
-  for (const Box& b : boxes) out = out.Union(BoxSetN(b));
+  for (const Box& b : boxes) out.AddDisjoint(b);
+  out.Simplify();
   return out;
+}
+
+template <int D>
+void BoxSetN<D>::AddDisjoint(const Box& b) {
+  if (b.IsEmpty()) return;
+  std::vector<Box> pieces{b};
+  for (const Box& a : boxes_) {
+    std::vector<Box> next;
+    for (const Box& p : pieces) {
+      // A flat piece lying inside (or on) a full box of the set adds nothing.
+      if (p.Dimension() < D && a.Contains(p)) continue;
+      if (!a.Overlaps(p)) {
+        next.push_back(p);
+        continue;
+      }
+      for (const Box& q : SubtractBox(p, a, false)) next.push_back(q);
+    }
+    pieces = std::move(next);
+    if (pieces.empty()) return;
+  }
+  boxes_.insert(boxes_.end(), pieces.begin(), pieces.end());
 }
 
 template <int D>
@@ -136,20 +159,7 @@ template <int D>
 BoxSetN<D> BoxSetN<D>::Union(const BoxSetN& other) const {
   // this + (other \ this): the added pieces share no interior with this.
   BoxSetN out = *this;
-  for (const Box& b : other.boxes_) {
-    std::vector<Box> pieces{b};
-    for (const Box& a : boxes_) {
-      std::vector<Box> next;
-      for (const Box& p : pieces) {
-        // A flat piece lying inside a full box of this adds nothing.
-        if (p.Dimension() < D && a.Contains(p)) continue;
-        for (const Box& q : SubtractBox(p, a, false)) next.push_back(q);
-      }
-      pieces = std::move(next);
-      if (pieces.empty()) break;
-    }
-    out.boxes_.insert(out.boxes_.end(), pieces.begin(), pieces.end());
-  }
+  for (const Box& b : other.boxes_) out.AddDisjoint(b);
   out.Simplify();
   return out;
 }
@@ -163,10 +173,30 @@ BoxSetN<D> BoxSetN<D>::Intersect(const BoxSetN& other) const {
       if (!c.IsEmpty()) out.boxes_.push_back(c);
     }
   }
-  // Flat boxes of both sets may give the same flat piece twice; a union removes the repeat.
-  if (Dimension() < D || other.Dimension() < D) return FromBoxes(out.boxes_);
+  // Flat boxes of both sets may give the same flat piece twice, or one on another's face.
+  if (Dimension() < D || other.Dimension() < D) out.DropRedundantFlats();
   out.Simplify();
   return out;
+}
+
+template <int D>
+void BoxSetN<D>::DropRedundantFlats() {
+  std::vector<Box> kept;
+  for (std::size_t i = 0; i < boxes_.size(); ++i) {
+    const Box& b = boxes_[i];
+    bool redundant = false;
+    if (b.Dimension() < D) {
+      for (std::size_t j = 0; j < boxes_.size() && !redundant; ++j) {
+        if (i == j) continue;
+        const Box& o = boxes_[j];
+        // Inside a box of higher dimension, or a repeat of an earlier one.
+        redundant =
+            o.Contains(b) && (o.Dimension() > b.Dimension() || (o == b && j < i) || !(o == b));
+      }
+    }
+    if (!redundant) kept.push_back(b);
+  }
+  boxes_ = std::move(kept);
 }
 
 template <int D>
@@ -191,7 +221,7 @@ BoxSetN<D> BoxSetN<D>::Difference(const BoxSetN& other, bool keep_faces) const {
   }
   BoxSetN out;
   out.boxes_ = std::move(pieces);
-  if (keep_faces) return FromBoxes(out.boxes_);  // faces may repeat
+  if (keep_faces) out.DropRedundantFlats();  // faces may repeat
   out.Simplify();
   return out;
 }
@@ -228,28 +258,39 @@ BoxSetN<D> BoxSetN<D>::AtLeast(const Vec& size) const {
 
 template <int D>
 void BoxSetN<D>::Simplify() {
-  // Two boxes equal along all axes but one, and adjacent along that one, form a box.
+  // Boxes with the same bounds on every axis but k that meet along k form one box. One sorted
+  // pass per axis, repeated while anything merges.
   bool merged = true;
-  while (merged) {
+  while (merged && boxes_.size() > 1) {
     merged = false;
-    for (std::size_t i = 0; i < boxes_.size() && !merged; ++i) {
-      for (std::size_t j = i + 1; j < boxes_.size() && !merged; ++j) {
-        const Box& a = boxes_[i];
-        const Box& b = boxes_[j];
-        int differing = -1;
-        bool mergeable = true;
-        for (int k = 0; k < D && mergeable; ++k) {
-          if (a.lo[k] == b.lo[k] && a.hi[k] == b.hi[k]) continue;
-          if (differing >= 0 || !(a.hi[k] == b.lo[k] || b.hi[k] == a.lo[k])) mergeable = false;
-          // Do not merge a flat box into a full one along the differing axis.
-          if ((a.lo[k] == a.hi[k]) != (b.lo[k] == b.hi[k])) mergeable = false;
-          differing = k;
+    for (int k = 0; k < D; ++k) {
+      auto key_less = [k](const Box& a, const Box& b) {
+        for (int j = 0; j < D; ++j) {
+          if (j == k) continue;
+          if (a.lo[j] != b.lo[j]) return a.lo[j] < b.lo[j];
+          if (a.hi[j] != b.hi[j]) return a.hi[j] < b.hi[j];
         }
-        if (!mergeable || differing < 0) continue;
-        boxes_[i] = a.Hull(b);
-        boxes_.erase(boxes_.begin() + static_cast<std::ptrdiff_t>(j));
-        merged = true;
+        if (a.lo[k] != b.lo[k]) return a.lo[k] < b.lo[k];
+        return a.hi[k] < b.hi[k];
+      };
+      auto same_key = [k](const Box& a, const Box& b) {
+        for (int j = 0; j < D; ++j) {
+          if (j != k && (a.lo[j] != b.lo[j] || a.hi[j] != b.hi[j])) return false;
+        }
+        return true;
+      };
+      std::sort(boxes_.begin(), boxes_.end(), key_less);
+      std::vector<Box> out;
+      out.reserve(boxes_.size());
+      for (const Box& b : boxes_) {
+        if (!out.empty() && same_key(out.back(), b) && b.lo[k] <= out.back().hi[k]) {
+          if (b.hi[k] > out.back().hi[k]) out.back().hi[k] = b.hi[k];
+          merged = true;
+          continue;
+        }
+        out.push_back(b);
       }
+      boxes_ = std::move(out);
     }
   }
 }

@@ -63,6 +63,8 @@ class BoxSetN {
 
  private:
   BoxSetN Difference(const BoxSetN& other, bool keep_faces) const;
+  void AddDisjoint(const Box& b);  // adds b minus what the set already has
+  void DropRedundantFlats();       // flat boxes inside other boxes, and repeats
   std::vector<Box> boxes_;
 };
 

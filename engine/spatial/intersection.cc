@@ -1,8 +1,10 @@
 #include "engine/spatial/intersection.h"
 
 #include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include "engine/spatial/planar_hull.h"
 
 namespace lama::spatial {
 namespace {
@@ -79,12 +81,34 @@ std::vector<ConvexPolyhedron> PartsOutsideCoaxialHole(const Solid& c, const Hole
   return out;
 }
 
+bool CylinderMeetsPolyhedron(const CylinderShape& c, const ConvexPolyhedron& p, double inflate) {
+  const Eigen::Vector3d a = c.axis_W.normalized();
+  const double mid = a.dot(c.center_W);
+  // The part of p between the cylinder's end planes, projected along the axis: the cylinder meets
+  // p exactly when that polygon comes closer to the axis than the radius.
+  const ConvexPolyhedron slab =
+      p.Clipped({a, mid + c.half_length + inflate}).Clipped({-a, -(mid - c.half_length - inflate)});
+  if (slab.IsEmpty()) return false;
+  const Eigen::Vector3d e1 = AnyPerpendicular(a);
+  const Eigen::Vector3d e2 = a.cross(e1);
+  std::vector<Eigen::Vector2d> xy;
+  for (const Eigen::Vector3d& v : slab.vertices()) {
+    const Eigen::Vector3d d = v - c.center_W;
+    xy.emplace_back(e1.dot(d), e2.dot(d));
+  }
+  return DistanceToConvexPolygon(ConvexHull2D(xy), Eigen::Vector2d::Zero()) < c.radius + inflate;
+}
+
 std::vector<ConvexPolyhedron> IntersectSolids(const SpatialObject& a, int ia,
                                               const SpatialObject& b, int ib, double inflate,
                                               bool holes) {
   const Solid& sa = a.solids[static_cast<std::size_t>(ia)];
   const Solid& sb = b.solids[static_cast<std::size_t>(ib)];
   if (!sa.aabb_W.Dilated(std::max(0.0, inflate)).Overlaps(sb.aabb_W)) return {};
+  // A true cylinder that misses the other's polyhedron meets nothing of it (its own prism may
+  // poke out where the cylinder does not: a cylinder resting against a slanted face).
+  if (sa.cylinder && !CylinderMeetsPolyhedron(*sa.cylinder, sb.poly_W, inflate)) return {};
+  if (sb.cylinder && !CylinderMeetsPolyhedron(*sb.cylinder, sa.poly_W, inflate)) return {};
   std::vector<ConvexPolyhedron> pa{sa.poly_W};
   std::vector<ConvexPolyhedron> pb{sb.poly_W};
   // A cylinder inside a coaxial hole of the other object: keep only its parts beyond the hole.

@@ -14,7 +14,9 @@
 //   the hole's length is inside the hole and meets nothing of the host; prisms of the pin and the
 //   hole turned about their common axis would otherwise overlap at the corners;
 // - holes subtract their inscribed prisms and solids are circumscribed prisms, so the material
-//   used always contains the true material: no true collision is ever missed.
+//   used always contains the true material: no true collision is ever missed;
+// - a solid that is a cylinder is first tested exactly against the other's polyhedron, so that a
+//   cylinder resting against a face its prism is not lined up with does not count as meeting it.
 //
 // Counting: every call and every narrow-phase pair is counted (IntersectionStats), so a planner
 // can measure how many intersection operations a method costs (thesis IV.1.1's efficiency claim).
@@ -80,6 +82,12 @@ IntersectionReport Intersect(const SpatialWorld& world, const SpatialObject& que
 std::vector<ConvexPolyhedron> IntersectSolids(const SpatialObject& a, int ia,
                                               const SpatialObject& b, int ib,
                                               double inflate = -1e-9, bool holes = true);
+
+// Whether the true cylinder and a convex polyhedron share interior points (the polyhedron grown by
+// `inflate`): exact, by projecting the polyhedron's part between the cylinder's ends along its
+// axis.
+bool CylinderMeetsPolyhedron(const CylinderShape& c, const ConvexPolyhedron& p,
+                             double inflate = -1e-9);
 
 // When the true cylinder `c` lies inside the true hole `h` over the hole's length, the convex
 // pieces of c's polyhedron beyond the hole's two ends (the rest of c is inside the hole);

@@ -166,6 +166,25 @@ TEST_F(PinInHoleTest, APinAgainstTheWallIntersectsTheSmallEnd) {
   EXPECT_FALSE(Intersect(world_, PartObject(pin, X_W_hole_, 1), {}, no_holes).empty());
 }
 
+TEST(IntersectionTest, ACylinderAgainstASlantedFaceTouchesWithoutIntersecting) {
+  // A roller resting on a face turned 30 degrees: its octagonal prism would poke into the face,
+  // the true cylinder only touches it.
+  const RigidTransform X_wall(RotationX(Degrees(30)), Eigen::Vector3d::Zero());
+  const SpatialObject wall = BoxObject("WALL", ObjectKind::kFixture, {2, 1, 1}, X_wall);
+  const Eigen::Vector3d n = X_wall.rotation().col(2);  // the wall's top face normal
+  const RigidTransform X_roller(RotationY(kPi / 2), n * (0.5 + 0.2));
+  SpatialObject roller;
+  roller.solids.push_back(MakeSolid("ROLLER", -1, Primitive::Cylinder(0.2, 1.0), X_roller));
+  EXPECT_FALSE(ConvexPolyhedron::FromPrimitive(Primitive::Cylinder(0.2, 1.0), X_roller)
+                   .Intersect(wall.solids[0].poly_W)
+                   .IsEmpty());
+  EXPECT_TRUE(Intersect(SpatialWorld({wall}), roller).empty());
+  // 0.001 in lower it does meet the wall.
+  EXPECT_FALSE(Intersect(SpatialWorld({wall}), roller.Moved(RigidTransform(-0.001 * n))).empty());
+  // The same the other way round (the cylinder in the world).
+  EXPECT_TRUE(Intersect(SpatialWorld({roller}), wall).empty());
+}
+
 TEST(IntersectionCountTest, TheTreeFindsExactlyTheOverlappingBoxes) {
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> p(-5, 5);
