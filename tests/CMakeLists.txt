@@ -34,3 +34,7 @@ lama_test(spatial_test LABEL spatial
 lama_test(constraints_test LABEL constraints
   SOURCES constraints/range_solver_test.cc
   DEPS lama_constraint_ranges lama_goal lama_model)
+lama_test(where_cli_test LABEL constraints
+  SOURCES constraints/where_cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(where_cli_test lama)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <cmath>
+#include <limits>
 
 #include "engine/common/error.h"
 
@@ -52,7 +53,7 @@ const Component* FitComponent(const SceneModel& scene, const ObjectRef& ref, boo
 
 GoalResult FitsIn(const sexpr::Node& form, const sexpr::Node& peg_ref, const sexpr::Node& hole_ref,
                   const SceneModel& scene, const std::vector<RigidTransform>& X_TP,
-                  const GoalTolerance& tol, bool partly, double depth) {
+                  const GoalTolerance& tol, bool partly, double depth, double max_depth) {
   const ObjectRef peg_obj = Resolve(peg_ref, scene);
   const ObjectRef hole_obj = Resolve(hole_ref, scene);
   const Component* peg = FitComponent(scene, peg_obj, false);
@@ -102,6 +103,11 @@ GoalResult FitsIn(const sexpr::Node& form, const sexpr::Node& peg_ref, const sex
         what + fmt::format(": {:.5g} in of axial overlap, {:.5g} needed", overlap, needed);
     return r;
   }
+  if (partly && overlap > max_depth + tol.position_tolerance) {
+    r.explanation = what + fmt::format(": {:.5g} in of axial overlap, at most {:.5g} wanted",
+                                       overlap, max_depth);
+    return r;
+  }
   r.met = true;
   r.explanation = what + fmt::format(": coaxial ({:.3g} rad, {:.3g} in), {:.5g} in of overlap",
                                      angle, radial, overlap);
@@ -130,16 +136,20 @@ GoalResult EvaluateGoal(const sexpr::Node& form, const SceneModel& scene,
     return r;
   }
   if (head == "FITS-IN" && form.size() == 3) {
-    return FitsIn(form, form[1], form[2], scene, X_TP, tol, false, 0);
+    return FitsIn(form, form[1], form[2], scene, X_TP, tol, false, 0, 0);
   }
-  if (head == "PARTLY" && form.size() >= 2 && form.size() <= 3 && form[1].Head() == "FITS-IN" &&
+  if (head == "PARTLY" && form.size() >= 2 && form.size() <= 4 && form[1].Head() == "FITS-IN" &&
       form[1].size() == 3) {
+    // (PARTLY (FITS-IN a b) [MIN-DEPTH [MAX-DEPTH]]), the depths in inches (III.5: "a range of
+    // values of the distance of the constrained object inside the hole").
     double depth = 0;
-    if (form.size() == 3) {
-      if (!form[2].IsNumber()) throw InputError(form[2].loc, "PARTLY: expected a depth in inches");
-      depth = form[2].number;
+    double max_depth = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 2; i < form.size(); ++i) {
+      if (!form[i].IsNumber()) throw InputError(form[i].loc, "PARTLY: expected a depth in inches");
     }
-    return FitsIn(form, form[1][1], form[1][2], scene, X_TP, tol, true, depth);
+    if (form.size() >= 3) depth = form[2].number;
+    if (form.size() == 4) max_depth = form[3].number;
+    return FitsIn(form, form[1][1], form[1][2], scene, X_TP, tol, true, depth, max_depth);
   }
   throw InputError(form.loc, "cannot evaluate " + form.ToString() +
                                  " on poses (goals support FITS-IN, PARTLY, AND, OR, NOT)");

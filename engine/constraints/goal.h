@@ -3,13 +3,14 @@
 // piston's pin-hole and the rod's small-end hole") checked on the true final poses, apart from
 // whether the program finished (issue #9's goal check, `lama exec --json`'s goal_met).
 //
-// Supported (thesis III.4-III.5): FITS-IN, PARTLY FITS-IN with an optional depth, AND, OR, NOT.
+// Supported (thesis III.4-III.5): FITS-IN, PARTLY FITS-IN with an optional depth range, AND, OR,
+// NOT. (The whole repertoire as ranges of positions is in range_solver.h.)
 // FITS-IN of a cylinder in a cylinder-hole (III.4 (9)): the axes are parallel (either way) within
 // `angle_tolerance`, the peg's axis lies within the radial clearance (hole radius - peg radius,
 // plus `position_tolerance`) of the hole's, and the peg's radius is smaller than the hole's; and,
 // along the axis, the shorter of the two lies entirely within the other (within
 // `position_tolerance`). PARTLY: the same with an axial overlap of at least the depth (any overlap
-// when none is given).
+// when none is given) and, when a second depth is given, at most that.
 
 #include <string>
 #include <vector>

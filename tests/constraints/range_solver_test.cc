@@ -243,6 +243,19 @@ TEST_F(PistonScene, PartlyFitsInGivesTheDepthRange) {
   EXPECT_TRUE(between.ranges[0].all_B.Contains({0, 0, s - 0.25}, 1e-12));
   EXPECT_TRUE(between.ranges[0].all_B.Contains({0, 0, -(s - 0.25)}, 1e-12));
   EXPECT_FALSE(between.ranges[0].all_B.Contains({0, 0, 0}, 1e-12));
+  for (const PoseRange& range : between.ranges) {
+    for (const testing::SampledPose& p : SamplePoses(range, range.all_B, rng, 50)) {
+      poses[static_cast<std::size_t>(scene_.FindPart("PIN"))] = p.X_WO;
+      EXPECT_TRUE(
+          EvaluateGoal(Read("(PARTLY (FITS-IN [PIN] [PISTON PIN-HOLE]) 0.2 0.3)"), scene_, poses)
+              .met);
+    }
+  }
+  // Centered the pin is 0.55 in deep: not within 0.2 to 0.3.
+  poses[static_cast<std::size_t>(scene_.FindPart("PIN"))] =
+      between.ranges[0].Pose(Eigen::Vector3d::Zero());
+  EXPECT_FALSE(
+      EvaluateGoal(Read("(PARTLY (FITS-IN [PIN] [PISTON PIN-HOLE]) 0.2 0.3)"), scene_, poses).met);
   // Fully in (FITS-IN): the shorter pin within the hole, |z| <= (lh - lp) / 2.
   const RangeSet full = Solve(scene_, "PIN", {"(FITS-IN [PIN] [PISTON PIN-HOLE])"});
   ASSERT_TRUE(full.ok());
