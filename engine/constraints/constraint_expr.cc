@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 #include "engine/common/error.h"
 #include "engine/common/text.h"
@@ -115,7 +116,7 @@ class Parser {
   static void SetAlmost(Expr* e, bool angular, double tol, const std::string& text) {
     if (e->op == Expr::Op::kAtom) {
       (angular ? e->atom.almost_angle : e->atom.almost_distance) = tol;
-      e->text = e->atom.text = "(ALMOST " + e->atom.text + " " + std::to_string(tol) + ")";
+      e->text = e->atom.text = fmt::format("(ALMOST {} {:g})", e->atom.text, tol);
     } else {
       e->text = text;
     }

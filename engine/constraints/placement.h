@@ -10,8 +10,8 @@
 // the two faces to overlap (III.2.4, Fig 3.4a); a position outside the overlap is moved to its
 // nearest point inside.
 //
-// Ranges of positions and orientations, the rest of the III.4 repertoire and FINDSPACE belong to
-// the spatial/constraints engine built on this (engine/spatial, engine/constraints/ranges).
+// Ranges of positions and orientations, the rest of the III.4 repertoire and FINDSPACE are in
+// engine/constraints/range_solver.h (and `lama where`) and engine/spatial.
 
 #include <string>
 #include <vector>

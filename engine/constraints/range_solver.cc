@@ -112,6 +112,19 @@ void Kill(Choice* c, const Expr& at, const std::string& why) {
   c->where = at.loc;
 }
 
+// A turn and spin whose turn is fixed at `theta`: what is left is the spin, a turn about the
+// cylinder's axis where it now lies.
+OrientationRange SpinBecomesTurn(const OrientationRange& o, double theta, double tilt) {
+  const Eigen::Matrix3d R0 = RotationAbout(o.axis_W.normalized(), theta) * o.R_WO0;
+  OrientationRange n;
+  n.kind = OrientationRange::Kind::kAxis;
+  n.R_WO0 = R0;
+  n.axis_W = R0 * o.spin_O.normalized();
+  n.theta = o.psi;
+  n.tilt = tilt;
+  return n;
+}
+
 // Applies one orientation requirement; may fork (a perpendicularity has up to two solutions).
 std::vector<Choice> Apply(const Choice& in, const AxisCondition& cond, const Expr& at,
                           const ConstraintScene& cs) {
@@ -190,14 +203,7 @@ std::vector<Choice> Apply(const Choice& in, const AxisCondition& cond, const Exp
         const double theta = SignedAngle(Perp(w, a), Perp(v, a), a);
         if (!o.theta.Contains(theta, 1e-12))
           return conflict("outside the turn the other constraints allow");
-        const Eigen::Matrix3d R0 = RotationAbout(a, theta) * o.R_WO0;
-        OrientationRange n;
-        n.kind = K::kAxis;
-        n.R_WO0 = R0;
-        n.axis_W = R0 * o.spin_O.normalized();
-        n.theta = o.psi;
-        n.tilt = t;
-        o = n;
+        o = SpinBecomesTurn(o, theta, t);
         return {c};
       }
     }
@@ -266,13 +272,7 @@ std::vector<Choice> Apply(const Choice& in, const AxisCondition& cond, const Exp
         const double theta = SignedAngle(Perp(w, a), sign * line, a);
         if (!o.theta.Contains(theta, 1e-12)) continue;
         Choice f = c;
-        const Eigen::Matrix3d R0 = RotationAbout(a, theta) * o.R_WO0;
-        OrientationRange n;
-        n.kind = K::kAxis;
-        n.R_WO0 = R0;
-        n.axis_W = R0 * o.spin_O.normalized();
-        n.theta = o.psi;
-        f.omega = n;
+        f.omega = SpinBecomesTurn(o, theta, 0.0);
         out.push_back(f);
       }
       if (out.empty()) return conflict("outside the turn the other constraints allow");

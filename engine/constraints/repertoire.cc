@@ -5,6 +5,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
+#include "engine/spatial/swept_volume.h"
 
 namespace lama::constraints {
 namespace {
@@ -142,16 +143,6 @@ std::optional<Eigen::Vector2d> SegmentDirection(const ConstraintScene& cs, const
   return Eigen::Vector2d(v.x(), v.y());
 }
 
-// A frame with z along `z_W` at `origin_W`.
-RigidTransform FrameAlong(const Eigen::Vector3d& origin_W, const Eigen::Vector3d& z_W) {
-  const Eigen::Vector3d z = z_W.normalized();
-  const Eigen::Vector3d x = AnyPerpendicular(z);
-  Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return RigidTransform(R, origin_W);
-}
 
 // Extents of the object (or a component, or a point) relative to the reference point over an
 // orientation range, in W's axes: `outer` contains it in every orientation; for every orientation
@@ -599,7 +590,7 @@ AtomSets EvaluateAtom(const Atom& atom, const ConstraintScene& cs, const Orienta
         out.why = atom.text + ": the two end positions coincide";
         return out;
       }
-      out.X_WF = FrameAlong(p2, p3 - p2);
+      out.X_WF = spatial::PathFrame(p2, p3 - p2);
       out.frame = "the line from " + atom.args[1].label + " to " + atom.args[2].label;
       const Box3 slab({-kBig, -kBig, 0}, {kBig, kBig, len});
       finish_point(a, BoxSet3(slab), BoxSet3(slab));

@@ -40,8 +40,13 @@ bool AlignedWith(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF) {
   return true;
 }
 
-BoxSet3 OuterCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,
-                   const CoverOptions& o) {
+namespace {
+
+// Calls column(x0, x1, y0, y1, slab) for the columns of the polyhedron (in F) cut along x and y;
+// `slab` is its part between x0 and x1. A polyhedron aligned with F is its own bounding box.
+template <typename Column>
+BoxSet3 Cover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF, const CoverOptions& o,
+              Column column) {
   if (poly_W.IsEmpty()) return {};
   const ConvexPolyhedron poly_F = poly_W.Transformed(X_WF.inverse());
   const Box3 bounds = poly_F.BoundingBox();
@@ -55,45 +60,45 @@ BoxSet3 OuterCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,
     const ConvexPolyhedron slab =
         poly_F.Clipped({Eigen::Vector3d::UnitX(), x1}).Clipped({-Eigen::Vector3d::UnitX(), -x0});
     if (slab.IsEmpty()) continue;
-    const Box3 slab_box = slab.BoundingBox();
     for (int j = 0; j < ny; ++j) {
       const double y0 = bounds.lo.y() + bounds.Size().y() * j / ny;
       const double y1 = bounds.lo.y() + bounds.Size().y() * (j + 1) / ny;
-      if (y1 < slab_box.lo.y() || y0 > slab_box.hi.y()) continue;
-      const ConvexPolyhedron column =
-          slab.Clipped({Eigen::Vector3d::UnitY(), y1}).Clipped({-Eigen::Vector3d::UnitY(), -y0});
-      if (column.IsEmpty()) continue;
-      boxes.push_back(column.BoundingBox());
+      const Box3 b = column(poly_F, slab, x0, x1, y0, y1);
+      if (!b.IsEmpty()) boxes.push_back(b);
     }
   }
   return BoxSet3::FromBoxes(boxes);
 }
 
+}  // namespace
+
+BoxSet3 OuterCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,
+                   const CoverOptions& o) {
+  return Cover(poly_W, X_WF, o,
+               [](const ConvexPolyhedron&, const ConvexPolyhedron& slab, double, double, double y0,
+                  double y1) {
+                 const Box3 slab_box = slab.BoundingBox();
+                 if (y1 < slab_box.lo.y() || y0 > slab_box.hi.y()) return Box3::Empty();
+                 const ConvexPolyhedron column = slab.Clipped({Eigen::Vector3d::UnitY(), y1})
+                                                     .Clipped({-Eigen::Vector3d::UnitY(), -y0});
+                 return column.IsEmpty() ? Box3::Empty() : column.BoundingBox();
+               });
+}
+
 BoxSet3 InnerCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,
                    const CoverOptions& o) {
-  if (poly_W.IsEmpty()) return {};
-  const ConvexPolyhedron poly_F = poly_W.Transformed(X_WF.inverse());
-  const Box3 bounds = poly_F.BoundingBox();
-  if (AlignedWith(poly_W, X_WF)) return BoxSet3(bounds);
-  const int nx = Columns(bounds.Size().x(), o);
-  const int ny = Columns(bounds.Size().y(), o);
-  std::vector<Box3> boxes;
-  for (int i = 0; i < nx; ++i) {
-    const double x0 = bounds.lo.x() + bounds.Size().x() * i / nx;
-    const double x1 = bounds.lo.x() + bounds.Size().x() * (i + 1) / nx;
-    for (int j = 0; j < ny; ++j) {
-      const double y0 = bounds.lo.y() + bounds.Size().y() * j / ny;
-      const double y1 = bounds.lo.y() + bounds.Size().y() * (j + 1) / ny;
-      // The column is inside over the z range common to its four corner chords (convexity).
-      Interval z = Chord(poly_F, x0, y0)
-                       .Intersect(Chord(poly_F, x1, y0))
-                       .Intersect(Chord(poly_F, x0, y1))
-                       .Intersect(Chord(poly_F, x1, y1));
-      if (z.IsEmpty() || z.Length() <= 0) continue;
-      boxes.push_back(Box3({x0, y0, z.lo}, {x1, y1, z.hi}));
-    }
-  }
-  return BoxSet3::FromBoxes(boxes);
+  return Cover(poly_W, X_WF, o,
+               [](const ConvexPolyhedron& poly_F, const ConvexPolyhedron&, double x0, double x1,
+                  double y0, double y1) {
+                 // The column is inside over the z range common to its four corner chords
+                 // (convexity).
+                 const Interval z = Chord(poly_F, x0, y0)
+                                        .Intersect(Chord(poly_F, x1, y0))
+                                        .Intersect(Chord(poly_F, x0, y1))
+                                        .Intersect(Chord(poly_F, x1, y1));
+                 if (z.IsEmpty() || z.Length() <= 0) return Box3::Empty();
+                 return Box3({x0, y0, z.lo}, {x1, y1, z.hi});
+               });
 }
 
 }  // namespace lama::spatial

@@ -142,10 +142,7 @@ SpatialObject InteractionVolumeObject(const SpatialObject& object, const RigidTr
   const bool turns_z = !(u.rot_z.IsPoint() && u.rot_z.lo == 0);
   for (std::size_t s = 0; s < object.solids.size(); ++s) {
     const Solid& solid = object.solids[s];
-    Solid iv;
-    iv.label = "IV " + solid.label;
-    iv.component = solid.component;
-    iv.source = static_cast<int>(s);
+    Solid iv = DerivedSolid(solid, static_cast<int>(s), "IV ");
     if (solid.cylinder && !turns_x_or_y) {
       // A cylinder stays one when the range does not turn its axis: no rotation, or a rotation
       // about B's z with the axis along z through the pivot.

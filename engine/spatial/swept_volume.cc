@@ -97,10 +97,7 @@ SpatialObject SweepTranslation(const SpatialObject& object, const Eigen::Vector3
   }
   for (std::size_t s = 0; s < object.solids.size(); ++s) {
     const Solid& solid = object.solids[s];
-    Solid swept;
-    swept.label = "SWEPT " + solid.label;
-    swept.component = solid.component;
-    swept.source = static_cast<int>(s);
+    Solid swept = DerivedSolid(solid, static_cast<int>(s), "SWEPT ");
     swept.poly_W = SweptByTranslation(solid.poly_W, d);
     swept.aabb_W = swept.poly_W.BoundingBox();
     if (solid.cylinder && (len == 0 || Parallel(solid.cylinder->axis_W, u))) {

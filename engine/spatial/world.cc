@@ -94,6 +94,14 @@ Hole MakeHole(std::string label, int component, const Primitive& primitive,
   return h;
 }
 
+Solid DerivedSolid(const Solid& from, int index, const std::string& prefix) {
+  Solid s;
+  s.label = prefix + from.label;
+  s.component = from.component;
+  s.source = index;
+  return s;
+}
+
 void AssignHoles(SpatialObject* object) {
   for (Solid& s : object->solids) {
     s.holes.clear();

@@ -74,6 +74,9 @@ Solid MakeSolid(std::string label, int component, const Primitive& primitive,
 Solid MakeSolid(std::string label, ConvexPolyhedron poly_W);
 Hole MakeHole(std::string label, int component, const Primitive& primitive,
               const RigidTransform& X_WC);
+// A volume made from solid `index` (its label prefixed, its component and source kept); give it a
+// polyhedron and its box.
+Solid DerivedSolid(const Solid& from, int index, const std::string& prefix);
 // Recomputes which holes cut which solids (by overlapping boxes).
 void AssignHoles(SpatialObject* object);
 // A part at X_WP: its positive components are solids, its holes cut them.

@@ -228,6 +228,20 @@ TEST(IntersectionSceneTest, TheHandAboveThePistonMeetsItOnlyWhenLowered) {
     EXPECT_NEAR(v.box_G.lo.z(), 0.0, 1e-9);  // the finger tips
     EXPECT_NEAR(v.box_G.hi.z(), 0.2, 1e-9);  // the piston's top
     EXPECT_NEAR(std::min(std::abs(v.box_G.lo.x()), std::abs(v.box_G.hi.x())), 0.2, 1e-9);
+    // About the piston's axis (a polar grasp set's frame): the fingers meet it within its radius,
+    // on opposite sides (theta about 0 and pi), between its top and 0.2 below.
+    const RigidTransform X_WA(X_W_piston.translation());
+    const std::vector<spatial::AnnulusSection> polar = CylindricalRanges(v, X_WA);
+    ASSERT_FALSE(polar.empty());
+    double highest = -1;
+    for (const AnnulusSection& s : polar) {
+      EXPECT_GE(s.r.lo, 0.2 - 1e-9);
+      EXPECT_LE(s.r.hi, 0.2945 / std::cos(kPi / 8) + 1e-9);
+      EXPECT_GE(s.z.lo, 0.275 - 0.2 - 1e-9);  // the finger tips
+      EXPECT_LT(s.theta.width, kPi / 2);
+      highest = std::max(highest, s.z.hi);
+    }
+    EXPECT_NEAR(highest, 0.275, 1e-9);  // the piston's top (its open end: the pieces skirt the cavity)
   }
 }
 
