@@ -1,8 +1,8 @@
 #include "engine/constraints/constraint_expr.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "engine/common/error.h"
 #include "engine/common/text.h"

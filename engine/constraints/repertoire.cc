@@ -143,7 +143,6 @@ std::optional<Eigen::Vector2d> SegmentDirection(const ConstraintScene& cs, const
   return Eigen::Vector2d(v.x(), v.y());
 }
 
-
 // Extents of the object (or a component, or a point) relative to the reference point over an
 // orientation range, in W's axes: `outer` contains it in every orientation; for every orientation
 // its maximum along k is at least guaranteed_hi[k] and its minimum at most guaranteed_lo[k].

@@ -74,15 +74,16 @@ BoxSet3 Cover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF, const 
 
 BoxSet3 OuterCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,
                    const CoverOptions& o) {
-  return Cover(poly_W, X_WF, o,
-               [](const ConvexPolyhedron&, const ConvexPolyhedron& slab, double, double, double y0,
-                  double y1) {
-                 const Box3 slab_box = slab.BoundingBox();
-                 if (y1 < slab_box.lo.y() || y0 > slab_box.hi.y()) return Box3::Empty();
-                 const ConvexPolyhedron column = slab.Clipped({Eigen::Vector3d::UnitY(), y1})
-                                                     .Clipped({-Eigen::Vector3d::UnitY(), -y0});
-                 return column.IsEmpty() ? Box3::Empty() : column.BoundingBox();
-               });
+  return Cover(
+      poly_W, X_WF, o,
+      [](const ConvexPolyhedron&, const ConvexPolyhedron& slab, double, double, double y0,
+         double y1) {
+        const Box3 slab_box = slab.BoundingBox();
+        if (y1 < slab_box.lo.y() || y0 > slab_box.hi.y()) return Box3::Empty();
+        const ConvexPolyhedron column =
+            slab.Clipped({Eigen::Vector3d::UnitY(), y1}).Clipped({-Eigen::Vector3d::UnitY(), -y0});
+        return column.IsEmpty() ? Box3::Empty() : column.BoundingBox();
+      });
 }
 
 BoxSet3 InnerCover(const ConvexPolyhedron& poly_W, const RigidTransform& X_WF,

@@ -39,7 +39,8 @@ std::string IntersectionStats::ToString() const {
       queries, bvh_nodes_visited, pair_tests, volumes_found);
 }
 
-std::vector<AnnulusSection> CylindricalRanges(const IntersectionVolume& v, const RigidTransform& X_WA) {
+std::vector<AnnulusSection> CylindricalRanges(const IntersectionVolume& v,
+                                              const RigidTransform& X_WA) {
   std::vector<AnnulusSection> out;
   for (const ConvexPolyhedron& p : v.pieces_W) {
     for (const AnnulusSection& s : SectionsOf(p, X_WA)) out.push_back(s);

@@ -81,7 +81,8 @@ IntersectionReport Intersect(const SpatialWorld& world, const SpatialObject& que
 // An intersection volume as (r, theta, z) ranges about A's z axis (X_WA): the polar grasp sets'
 // and rotary motions' description of obstacles (IV.4.2-IV.4.4, V.2.2), one or two sections per
 // piece (cylindrical.h's SectionsOf).
-std::vector<AnnulusSection> CylindricalRanges(const IntersectionVolume& v, const RigidTransform& X_WA);
+std::vector<AnnulusSection> CylindricalRanges(const IntersectionVolume& v,
+                                              const RigidTransform& X_WA);
 
 // The exact material shared by solid `ia` of `a` and solid `ib` of `b`, holes of both subtracted:
 // convex pieces in W (empty when they share no volume). `inflate` grows b's solid.

@@ -241,7 +241,8 @@ TEST(IntersectionSceneTest, TheHandAboveThePistonMeetsItOnlyWhenLowered) {
       EXPECT_LT(s.theta.width, kPi / 2);
       highest = std::max(highest, s.z.hi);
     }
-    EXPECT_NEAR(highest, 0.275, 1e-9);  // the piston's top (its open end: the pieces skirt the cavity)
+    EXPECT_NEAR(highest, 0.275,
+                1e-9);  // the piston's top (its open end: the pieces skirt the cavity)
   }
 }
 
