@@ -196,8 +196,8 @@ class Parser {
     }
     if (head == "CONTACT") {
       two("(CONTACT [A] [B])");
-      Ref a = ParseRef(form[1], true, false);
-      Ref b = ParseRef(form[2], true, false);
+      Ref a = ParseRef(form[1], false, false);
+      Ref b = ParseRef(form[2], false, false);
       Order(form, &a, &b);
       return Contact(form, a, b);
     }

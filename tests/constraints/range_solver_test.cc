@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
@@ -413,6 +414,77 @@ TEST_F(PistonScene, FreeToMoveKeepsRoomAlongTheAxis) {
   // The vise pedestal (x from 1.7) blocks x in [1.7 - 1 - 0.2945, ...] near y = 0.
   EXPECT_FALSE(AnyContains(r, {0.6, 0.0, 0.275}));
   EXPECT_TRUE(AnyContains(r, {-3.0, 3.0, 0.275}));
+}
+
+TEST_F(PistonScene, FreeToRotateKeepsRoomToTurn) {
+  // The pin lying on the table, along T's x, free to turn a quarter turn about the vertical through
+  // its center: its 0.275 in half-length must clear everything while it turns.
+  const RangeSet r =
+      Solve(scene_, "PIN",
+            {"(AGAINST (PISTON-PIN SIDE) (TABLE TOP))", "(FACING+ (PISTON-PIN TOP) (TABLE FRONT))",
+             "(FREE-TO-ROTATE [PIN] Z 0 (DEGREE 90))"});
+  ASSERT_TRUE(r.ok()) << r.message;
+  std::mt19937 rng(7);
+  int samples = 0;
+  for (const PoseRange& range : r.ranges) {
+    for (const testing::SampledPose& s : SamplePoses(range, range.all_B, rng, 40)) {
+      ++samples;
+      for (int k = 0; k <= 9; ++k) {
+        const Eigen::Vector3d c = s.X_WO.translation();
+        const RigidTransform turn(RotationZ(Degrees(10 * k)), c - RotationZ(Degrees(10 * k)) * c);
+        EXPECT_FALSE(Collides(scene_, "PIN", turn * s.X_WO));
+      }
+    }
+  }
+  EXPECT_GT(samples, 0);
+  // Next to the piston (0.3 in from its side) the pin can lie along x but not turn.
+  const Eigen::Vector3d piston = spatial::NominalScenePoses(scene_)
+                                     .X_WP[static_cast<std::size_t>(scene_.FindPart("PISTON"))]
+                                     .translation();
+  const Eigen::Vector3d beside(piston.x(), piston.y() + 0.2945 + 0.09, 0.0805);
+  EXPECT_FALSE(AnyContains(r, beside));
+  EXPECT_TRUE(AnyContains(Solve(scene_, "PIN",
+                                {"(AGAINST (PISTON-PIN SIDE) (TABLE TOP))",
+                                 "(FACING+ (PISTON-PIN TOP) (TABLE FRONT))"}),
+                          beside));
+}
+
+TEST_F(PistonScene, ContactBetweenObjectsIsAnyFaceAgainstAnyFace) {
+  // The piston touching the table: on its crown, on its open end or lying on its side (the table's
+  // other faces would put it outside the workspace).
+  const RangeSet r = Solve(scene_, "PISTON", {"(CONTACT [PISTON] TABLE)"});
+  ASSERT_TRUE(r.ok()) << r.message;
+  std::set<double> heights;
+  for (const PoseRange& range : r.ranges)
+    heights.insert(std::round(range.all_B.Bounds().lo.z() * 1e6) / 1e6);
+  EXPECT_EQ(heights, (std::set<double>{0.275, 0.2945}));
+  EXPECT_EQ(r.ranges.size(), 3u);
+}
+
+TEST_F(PistonScene, AlignedCylindersAreCoaxialAndAlignedCenteredFacesMeetAtTheirCenters) {
+  SolveOptions off;
+  off.avoid_collisions = false;
+  // The pin coaxial with the piston's pin-hole: its center on the hole's axis.
+  const RangeSet coaxial =
+      Solve(scene_, "PIN", {"(ALIGNED+ (PISTON-PIN SIDE) (PISTON PIN-HOLE SIDE))"}, off);
+  ASSERT_TRUE(coaxial.ok()) << coaxial.message;
+  EXPECT_EQ(coaxial.ranges[0].all_B.Dimension(), 1);
+  const Box3 line = coaxial.ranges[0].all_B.Bounds();
+  EXPECT_NEAR(line.lo.x(), 0.0, 1e-9);
+  EXPECT_NEAR(line.hi.y(), 0.0, 1e-9);
+  // The pin's end face on the piston's crown, centered: a single point.
+  const RangeSet centered =
+      Solve(scene_, "PIN", {"(ALIGNED&CENTERED (PISTON-PIN TOP) (PISTON BODY TOP))"}, off);
+  ASSERT_TRUE(centered.ok()) << centered.message;
+  EXPECT_EQ(centered.ranges[0].all_B.Dimension(), 0);
+  // OVERLAPS: the pin's end face over the piston's crown, at any height.
+  const RangeSet over = Solve(scene_, "PIN",
+                              {"(FACING- (PISTON-PIN TOP) (PISTON BODY TOP))",
+                               "(OVERLAPS (PISTON-PIN TOP) (PISTON BODY TOP))"},
+                              off);
+  ASSERT_TRUE(over.ok()) << over.message;
+  const Box3 b = over.ranges[0].some_B.Bounds();
+  EXPECT_NEAR(b.hi.x(), 0.2945 + 0.0805, 1e-9);  // the discs' radii add up
 }
 
 // --- Fig 3.3: non-perpendicular constraint planes ---
