@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
@@ -81,8 +80,7 @@ ConvexPolyhedron ConvexPolyhedron::FromPrimitive(const Primitive& prim, const Ri
 ConvexPolyhedron ConvexPolyhedron::FromPlanes(const std::vector<Plane>& planes, const Box3& bound) {
   ConvexPolyhedron out = FromBox(bound);
   for (const Plane& p : planes) {
-    out = out.Clipped(p);
-    if (out.IsEmpty()) break;
+    if (!out.Clip(p)) break;
   }
   return out;
 }
@@ -134,7 +132,13 @@ std::vector<Eigen::Vector3d> ConvexPolyhedron::EdgeDirections() const {
 }
 
 ConvexPolyhedron ConvexPolyhedron::Clipped(const Plane& hs) const {
-  if (IsEmpty()) return {};
+  ConvexPolyhedron out = *this;
+  out.Clip(hs);
+  return out;
+}
+
+bool ConvexPolyhedron::Clip(const Plane& hs) {
+  if (IsEmpty()) return false;
   const double eps = 1e-12 * Scale(vertices_);
   std::vector<double> dist(vertices_.size());
   bool any_inside = false;
@@ -144,8 +148,11 @@ ConvexPolyhedron ConvexPolyhedron::Clipped(const Plane& hs) const {
     if (dist[i] < -eps) any_inside = true;
     if (dist[i] > eps) any_outside = true;
   }
-  if (!any_outside) return *this;
-  if (!any_inside) return {};  // nothing strictly inside: at most a touching face
+  if (!any_outside) return true;
+  if (!any_inside) {  // nothing strictly inside: at most a touching face
+    *this = {};
+    return false;
+  }
 
   ConvexPolyhedron out;
   out.vertices_.reserve(vertices_.size() + 8);
@@ -158,11 +165,13 @@ ConvexPolyhedron ConvexPolyhedron::Clipped(const Plane& hs) const {
       if (dist[i] >= -eps) on_plane.push_back(remap[i]);
     }
   }
-  std::map<std::pair<int, int>, int> cuts;
+  // Each cut edge is met by its two faces: a short list finds the point made for the first.
+  std::vector<std::pair<std::pair<int, int>, int>> cuts;
   auto cut = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    auto it = cuts.find(key);
-    if (it != cuts.end()) return it->second;
+    const std::pair<int, int> key = std::minmax(a, b);
+    for (const auto& [k, index] : cuts) {
+      if (k == key) return index;
+    }
     const double t = dist[static_cast<std::size_t>(a)] /
                      (dist[static_cast<std::size_t>(a)] - dist[static_cast<std::size_t>(b)]);
     const Eigen::Vector3d p =
@@ -170,7 +179,7 @@ ConvexPolyhedron ConvexPolyhedron::Clipped(const Plane& hs) const {
         t * (vertices_[static_cast<std::size_t>(b)] - vertices_[static_cast<std::size_t>(a)]);
     const int index = static_cast<int>(out.vertices_.size());
     out.vertices_.push_back(p);
-    cuts.emplace(key, index);
+    cuts.emplace_back(key, index);
     on_plane.push_back(index);
     return index;
   };
@@ -210,8 +219,9 @@ ConvexPolyhedron ConvexPolyhedron::Clipped(const Plane& hs) const {
     out.faces_.push_back(std::move(cap));
   }
   out.Compact();
-  if (out.faces_.size() < 4) return {};
-  return out;
+  if (out.faces_.size() < 4) out = {};
+  *this = std::move(out);
+  return !IsEmpty();
 }
 
 void ConvexPolyhedron::Compact() {
@@ -230,12 +240,11 @@ void ConvexPolyhedron::Compact() {
 }
 
 ConvexPolyhedron ConvexPolyhedron::Intersect(const ConvexPolyhedron& other, double inflate) const {
+  if (other.IsEmpty()) return {};
   ConvexPolyhedron out = *this;
   for (const PolyFace& f : other.faces_) {
-    out = out.Clipped({f.plane.normal, f.plane.offset + inflate});
-    if (out.IsEmpty()) return {};
+    if (!out.Clip({f.plane.normal, f.plane.offset + inflate})) return {};
   }
-  if (other.IsEmpty()) return {};
   return out;
 }
 
@@ -247,8 +256,7 @@ std::vector<ConvexPolyhedron> ConvexPolyhedron::Subtract(const ConvexPolyhedron&
   for (const PolyFace& f : other.faces_) {
     ConvexPolyhedron outside = rest.Clipped({-f.plane.normal, -f.plane.offset});
     if (!outside.IsEmpty()) pieces.push_back(std::move(outside));
-    rest = rest.Clipped(f.plane);
-    if (rest.IsEmpty()) break;
+    if (!rest.Clip(f.plane)) break;
   }
   return pieces;
 }

@@ -59,6 +59,8 @@ class ConvexPolyhedron {
 
   // The part with normal . x <= offset.
   ConvexPolyhedron Clipped(const Plane& half_space) const;
+  // The same in place; false when nothing is left.
+  bool Clip(const Plane& half_space);
   // The intersection with `other`, whose planes are first pushed out by `inflate` (inches;
   // negative shrinks it, so that faces merely touching give nothing).
   ConvexPolyhedron Intersect(const ConvexPolyhedron& other, double inflate = 0.0) const;
