@@ -83,8 +83,7 @@ std::string OrientationRange::ToString(const Eigen::Matrix3d& R_BW, const std::s
       const Eigen::Vector3d a = AnglesFromRotation(R_BO0);
       out = fmt::format(
           "nominal angles ({:.4g}, {:.4g}, {:.4g}) deg in {}, turned about {} {} by {}, spun about "
-          "its own "
-          "axis {} by {}",
+          "its own axis {} by {}",
           Clean(ToDegrees(a.x())), Clean(ToDegrees(a.y())), Clean(ToDegrees(a.z())), base, base,
           Vec(R_BW * axis_W), theta.ToString(), Vec(spin_O), psi.ToString());
       break;

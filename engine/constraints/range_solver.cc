@@ -256,8 +256,7 @@ std::vector<Choice> Apply(const Choice& in, const AxisCondition& cond, const Exp
         c.unsupported = true;
         c.why = at.text +
                 ": perpendicularity of an axis other than the cylinder's, together with its SIDE "
-                "against a "
-                "face, is not supported";
+                "against a face, is not supported";
         c.where = at.loc;
         return {c};
       }
@@ -642,8 +641,7 @@ Sets EvaluateInFrame(const Expr& e, const ConstraintScene& cs, const Orientation
         out.unsupported = true;
         out.why = e.text +
                   ": FREE-TO-MOVE and FREE-TO-ROTATE are supported only as constraints that must "
-                  "hold, not "
-                  "under NOT";
+                  "hold, not under NOT";
         out.where = e.loc;
         return out;
       }

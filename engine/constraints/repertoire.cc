@@ -434,10 +434,8 @@ AtomSets EvaluateAtom(const Atom& atom, const ConstraintScene& cs, const Orienta
         out.unsupported = true;
         out.why = atom.text +
                   ": a face AGAINST a cylinder's SIDE leaves the object rolling about the "
-                  "cylinder's axis, "
-                  "which box ranges cannot represent; fix its orientation with another constraint, "
-                  "or make "
-                  "the cylinder the constrained object";
+                  "cylinder's axis, which box ranges cannot represent; fix its orientation with "
+                  "another constraint, or make the cylinder the constrained object";
         return out;
       }
       const NamedComponent& cyl = ComponentOf(cs, b, b.component);

@@ -50,6 +50,22 @@ int SlideGroups(const std::vector<double>& width, double needed, Emit emit) {
   return groups;
 }
 
+// The obstacles' parts inside the region (those that reach into it), and the cuts along `axis`
+// at their sides.
+template <int D>
+std::vector<double> ClipToRegion(const BoxN<D>& region, const std::vector<BoxN<D>>& obstacles,
+                                 int axis, std::vector<BoxN<D>>* clipped) {
+  std::vector<double> sides;
+  for (const BoxN<D>& o : obstacles) {
+    const BoxN<D> c = o.Intersect(region);
+    if (c.IsEmpty() || !c.OverlapsInterior(region)) continue;
+    clipped->push_back(c);
+    sides.push_back(c.lo[axis]);
+    sides.push_back(c.hi[axis]);
+  }
+  return Cuts(region.lo[axis], region.hi[axis], sides);
+}
+
 }  // namespace
 
 FindSpace2DResult FindSpaceStrips2D(const Box2& region, const std::vector<Box2>& obstacles,
@@ -57,15 +73,7 @@ FindSpace2DResult FindSpaceStrips2D(const Box2& region, const std::vector<Box2>&
   FindSpace2DResult result;
   if (region.IsEmpty() || (region.Size().array() < target.array()).any()) return result;
   std::vector<Box2> obs;
-  std::vector<double> xs;
-  for (const Box2& o : obstacles) {
-    const Box2 c = o.Intersect(region);
-    if (c.IsEmpty() || !c.OverlapsInterior(region)) continue;
-    obs.push_back(c);
-    xs.push_back(c.lo.x());
-    xs.push_back(c.hi.x());
-  }
-  result.strip_edges = Cuts(region.lo.x(), region.hi.x(), xs);
+  result.strip_edges = ClipToRegion(region, obstacles, 0, &obs);
   const std::size_t strips = result.strip_edges.size() - 1;
   std::vector<double> width(strips);
   std::vector<IntervalSet> occupied(strips);  // 1-bits of Fig 3.10
@@ -96,15 +104,7 @@ FindSpace3DResult FindSpaceStrips3D(const Box3& region, const std::vector<Box3>&
   FindSpace3DResult result;
   if (region.IsEmpty() || (region.Size().array() < target.array()).any()) return result;
   std::vector<Box3> obs;
-  std::vector<double> zs;
-  for (const Box3& o : obstacles) {
-    const Box3 c = o.Intersect(region);
-    if (c.IsEmpty() || !c.OverlapsInterior(region)) continue;
-    obs.push_back(c);
-    zs.push_back(c.lo.z());
-    zs.push_back(c.hi.z());
-  }
-  const std::vector<double> cuts = Cuts(region.lo.z(), region.hi.z(), zs);
+  const std::vector<double> cuts = ClipToRegion(region, obstacles, 2, &obs);
   std::vector<double> height(cuts.size() - 1);
   for (std::size_t s = 0; s + 1 < cuts.size(); ++s) height[s] = cuts[s + 1] - cuts[s];
   const Box2 region2({region.lo.x(), region.lo.y()}, {region.hi.x(), region.hi.y()});
