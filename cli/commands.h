@@ -10,6 +10,8 @@ namespace lama::cli {
 using Runner = std::function<int()>;
 
 void RegisterCheck(CLI::App& app, Runner* run);
+void RegisterRender(CLI::App& app, Runner* run);
+void RegisterExec(CLI::App& app, Runner* run);
 void RegisterWhere(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   Runner run;
   RegisterCheck(app, &run);
+  RegisterRender(app, &run);
+  RegisterExec(app, &run);
   RegisterWhere(app, &run);
   try {
     app.parse(argc, argv);

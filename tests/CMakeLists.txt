@@ -12,6 +12,10 @@ lama_test(reader_test LABEL llama
   SOURCES llama/reader_test.cc
   DEPS lama_reader)
 
+lama_test(strategy_test LABEL feedback
+  SOURCES feedback/strategy_test.cc
+  DEPS lama_strategy)
+
 # End-to-end tests drive the `lama` executable.
 add_library(lama_cli_runner STATIC e2e/cli_runner.cc)
 target_include_directories(lama_cli_runner PUBLIC ${PROJECT_SOURCE_DIR})
@@ -23,6 +27,24 @@ lama_test(e2e_check_test LABEL e2e
   DEPS lama_cli_runner lama_geometry nlohmann_json::nlohmann_json)
 add_dependencies(e2e_check_test lama)
 
+# renders/: meshes, images, the offscreen renderer, golden pictures, frames and video.
+lama_test(render_test LABEL render
+  SOURCES render/part_mesh_test.cc render/renderer_test.cc render/video_test.cc
+          render/image_test.cc
+  DEPS lama_render lama_model nlohmann_json::nlohmann_json)
+lama_test(render_cli_test LABEL render LABELS e2e
+  SOURCES render/render_cli_test.cc
+  DEPS lama_cli_runner lama_render lama_model)
+add_dependencies(render_cli_test lama)
+# LLAMA: checker, interpreter, kinematic robot, and the golden table of programs (issue #4).
+lama_test(llama_test LABEL llama
+  SOURCES llama/golden_test.cc llama/checker_test.cc llama/motion_test.cc
+          llama/interpreter_test.cc llama/kinematic_robot_test.cc
+  DEPS lama_llama lama_kinematic_robot lama_model)
+lama_test(exec_cli_test LABEL llama LABELS e2e
+  SOURCES llama/exec_cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(exec_cli_test lama)
 # Spatial modeling (issue #5).
 lama_test(spatial_test LABEL spatial
   SOURCES spatial/convex_polyhedron_test.cc spatial/interval_test.cc spatial/box_set_test.cc
