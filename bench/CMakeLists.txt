@@ -18,3 +18,7 @@ target_compile_definitions(physics_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOUR
 add_executable(physics_fit_study physics_fit_study.cc)
 target_link_libraries(physics_fit_study PRIVATE lama_options lama_sim_robot)
 target_compile_definitions(physics_fit_study PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Spatial engine and constraint ranges (issue #5).
+add_executable(spatial_bench spatial_bench.cc)
+target_link_libraries(spatial_bench PRIVATE lama_options lama_constraint_ranges benchmark::benchmark)
+target_compile_definitions(spatial_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

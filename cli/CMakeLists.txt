@@ -17,3 +17,6 @@ lama_library(lama_cli_physics SOURCES cmd_physics_check.cc
   DEPS lama_physics_checks lama_model nlohmann_json::nlohmann_json fmt::fmt CLI11::CLI11)
 target_compile_definitions(lama_cli_physics PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama PRIVATE lama_cli_physics)
+# lama where (issue #5): constraint ranges for users writing scenes.
+target_sources(lama_cli_lib PRIVATE cmd_where.cc)
+target_link_libraries(lama_cli_lib PUBLIC lama_constraint_ranges)

@@ -13,5 +13,6 @@ void RegisterCheck(CLI::App& app, Runner* run);
 void RegisterRender(CLI::App& app, Runner* run);
 void RegisterExec(CLI::App& app, Runner* run);
 void RegisterPhysicsCheck(CLI::App& app, Runner* run);
+void RegisterWhere(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   RegisterRender(app, &run);
   RegisterExec(app, &run);
   RegisterPhysicsCheck(app, &run);
+  RegisterWhere(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

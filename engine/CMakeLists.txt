@@ -25,3 +25,17 @@ lama_library(lama_physics
   PRIVATE_DEPS PkgConfig::BULLET64)
 set_source_files_properties(physics/grown_shapes.cc PROPERTIES COMPILE_OPTIONS
   "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
+# Spatial modeling (issue #5): ranges, box sets, convex clipping, INTERSECTION with a
+# bounding-volume tree, swept and interaction volumes, FINDSPACE (thesis III.3, IV.1, IV.7, A2).
+lama_library(lama_spatial
+  SOURCES spatial/interval.cc spatial/angle_set.cc spatial/box_set.cc spatial/convex_polyhedron.cc
+          spatial/bvh.cc spatial/world.cc spatial/intersection.cc spatial/planar_hull.cc
+          spatial/cylindrical.cc spatial/swept_volume.cc spatial/interaction_volume.cc
+          spatial/aligned_cover.cc spatial/findspace.cc spatial/contacts.cc
+  DEPS lama_model fmt::fmt)
+
+# Constraints turned into position and orientation ranges (issue #5, thesis III.2-III.5).
+lama_library(lama_constraint_ranges
+  SOURCES constraints/constraint_expr.cc constraints/orientation_range.cc constraints/repertoire.cc
+          constraints/range_solver.cc
+  DEPS lama_spatial lama_reader fmt::fmt)

@@ -63,3 +63,18 @@ lama_test(e2e_physics_check_input_test LABEL e2e
   SOURCES e2e/physics_check_input_test.cc
   DEPS lama_cli_runner)
 add_dependencies(e2e_physics_check_input_test lama)
+# Spatial modeling (issue #5).
+lama_test(spatial_test LABEL spatial
+  SOURCES spatial/convex_polyhedron_test.cc spatial/interval_test.cc spatial/box_set_test.cc
+          spatial/intersection_test.cc spatial/swept_volume_test.cc
+          spatial/interaction_volume_test.cc spatial/findspace_test.cc spatial/contacts_test.cc
+  DEPS lama_spatial)
+
+# Constraint ranges (issue #5): the solver, and `lama where` end to end.
+lama_test(constraints_test LABEL constraints
+  SOURCES constraints/range_solver_test.cc
+  DEPS lama_constraint_ranges lama_goal lama_model)
+lama_test(where_cli_test LABEL constraints
+  SOURCES constraints/where_cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(where_cli_test lama)
