@@ -12,3 +12,7 @@ lama_library(lama_llama_check
 lama_library(lama_llama
   SOURCES motion.cc interpreter.cc trace.cc
   DEPS lama_llama_check nlohmann_json::nlohmann_json)
+
+# Predictions of the feedback planner and their validation against a trace (issue #9).
+lama_library(lama_validation SOURCES predictions.cc validation.cc
+  DEPS lama_llama nlohmann_json::nlohmann_json)

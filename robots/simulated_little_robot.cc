@@ -93,6 +93,7 @@ struct SimulatedLittleRobot::Motion {
   };
   std::map<std::pair<SurfaceId, SurfaceId>, Seen> contacts;
   std::set<std::pair<SurfaceId, SurfaceId>> resting;  // touching when the motion began
+  bool first_in_world = false;  // no step had been taken: the first step shows the scene at rest
 };
 
 SimulatedLittleRobot::SimulatedLittleRobot(const Scenario& scenario,
@@ -657,6 +658,9 @@ void SimulatedLittleRobot::RecordContacts(Motion* motion) {
                          (c.b.body != hand_ && c.b.body != held && c.a.body < c.b.body);
     const auto key = a_first ? std::make_pair(c.a, c.b) : std::make_pair(c.b, c.a);
     const bool mine = key.first.body == hand_ || key.first.body == held;
+    // Parts resting on what supports them (found on the world's first step, before which no
+    // contacts are known) are not contacts of the motion.
+    if (!mine && motion->first_in_world && world_->step_count() <= 1) motion->resting.insert(key);
     if (!mine && motion->resting.count(key) > 0) continue;  // untouched by this motion
     const double force = c.normal_impulse_ns / dt;
     auto [it, inserted] = motion->contacts.try_emplace(key);
@@ -723,6 +727,7 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
                            (c.b.body != hand_ && c.b.body != held && c.a.body < c.b.body);
       motion.resting.insert(a_first ? std::make_pair(c.a, c.b) : std::make_pair(c.b, c.a));
     }
+    motion.first_in_world = world_->step_count() == 0;
   }
 
   MotionResult result;

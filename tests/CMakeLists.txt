@@ -78,3 +78,11 @@ lama_test(where_cli_test LABEL constraints
   SOURCES constraints/where_cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(where_cli_test lama)
+# lama run: result files, validation, faults, frames (issue #9).
+lama_test(run_cli_test LABEL e2e
+  SOURCES e2e/run_cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(run_cli_test lama)
+lama_test(validation_test LABEL llama
+  SOURCES llama/validation_test.cc
+  DEPS lama_validation)

@@ -1,0 +1,80 @@
+#pragma once
+// The `lama run` pipeline (issue #9), shared with `lama montecarlo` (issue #10): a LLAMA program
+// (with the planner's predictions, when there are some) executed on the simulated Little Robot,
+// its trace validated against the predictions, the goal checked on the true final poses, and
+// optionally frames and a video rendered offscreen.
+//
+//   scenario + program.llama [+ predictions.json] + seed [+ faults]
+//     -> trace (one record per motion) -> validation -> result (result.json) [+ frames, video]
+//
+// Faults (InjectFault) are invisible to the program: they change the simulated world only.
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/model/scenario.h"
+#include "llama_runtime/interpreter.h"
+#include "llama_runtime/validation.h"
+#include "robots/simulated_little_robot.h"
+
+namespace lama::cli {
+
+struct RenderRequest {
+  bool frames = false;  // DIR/frames/frame_NNNNN.png
+  bool video = false;   // DIR/video.mp4 (H.264 through ffmpeg)
+  int width = 640;
+  int height = 480;
+  double fps = 25.0;               // frames per simulated second
+  std::string camera = "closeup";  // "overview" or "closeup"
+  bool progress = true;            // progress lines on stderr
+};
+
+struct RunRequest {
+  std::string scenario_path;
+  std::string program_path;
+  std::string predictions_path;  // empty: no predictions (every contact is unexpected)
+  std::uint64_t seed = 1;
+  bool noise = true;
+  std::vector<std::string> faults;   // as given to --inject (InjectFault)
+  std::vector<std::string> params;   // NAME=VALUE, as --param
+  double contact_tolerance = 0.002;  // in/rad added to predicted contact ranges
+  RenderRequest render;
+};
+
+struct RunOutcome {
+  // Exit code of `lama run`: 0 goal met (or no goal), program finished, validation passed; 1
+  // otherwise.
+  int exit_code = 1;
+  llama::RunResult program;
+  std::optional<bool> goal_met;
+  std::string goal_explanation;
+  ValidationReport validation;
+  std::vector<llama::MotionRecord> records;
+  std::string trace_jsonl;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  int frames = 0;
+  nlohmann::json result;  // result.json
+};
+
+// Applies one fault: "offset:PART=DX,DY,DZ" (in; the true initial pose moved beyond its declared
+// uncertainty), "missing:PART", "grip:FACTOR" (grip force times FACTOR), "friction:FACTOR" (every
+// friction coefficient times FACTOR). Throws InputError located at --inject for bad text.
+void InjectFault(const std::string& fault, SimulationOptions* options);
+
+// Runs everything and returns the outcome; writes nothing except the frames and the video (the
+// caller writes the result files, see WriteRunFiles). Throws InputError for bad input (the
+// program's check errors are reported through it too, located at FILE:LINE:COL).
+RunOutcome ExecuteRun(const RunRequest& request, const std::string& out_dir);
+
+// Writes DIR/program.llama, DIR/predictions.json (when given), DIR/trace.jsonl and
+// DIR/result.json, each whole or not at all.
+void WriteRunFiles(const RunRequest& request, const RunOutcome& outcome, const std::string& dir);
+
+// The per-motion validation table for the terminal.
+std::string ValidationTable(const RunOutcome& outcome);
+
+}  // namespace lama::cli

@@ -1,0 +1,187 @@
+#include "llama_runtime/predictions.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/common/error.h"
+
+namespace lama {
+namespace {
+
+using nlohmann::json;
+
+// Line and column of a byte offset in `text` (both 1-based).
+SourceLocation LocationOf(const std::string& file, const std::string& text, std::size_t byte) {
+  SourceLocation where{file, 1, 1};
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') {
+      ++where.line;
+      where.col = 1;
+    } else {
+      ++where.col;
+    }
+  }
+  return where;
+}
+
+// Reading one object with paths for messages ("motions[2].contacts[0].axis").
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void Fail(const std::string& path, const std::string& what) const {
+    throw InputError(SourceLocation{file_}, path + ": " + what);
+  }
+  const json& Member(const json& o, const std::string& path, const char* key) const {
+    if (!o.is_object()) Fail(path, "expected an object");
+    auto it = o.find(key);
+    if (it == o.end()) Fail(path, std::string("missing member '") + key + "'");
+    return *it;
+  }
+  std::string String(const json& o, const std::string& path, const char* key) const {
+    const json& v = Member(o, path, key);
+    if (!v.is_string()) Fail(path + "." + key, "expected a string");
+    return v.get<std::string>();
+  }
+  double Number(const json& o, const std::string& path, const char* key) const {
+    const json& v = Member(o, path, key);
+    if (!v.is_number()) Fail(path + "." + key, "expected a number");
+    return v.get<double>();
+  }
+  bool Bool(const json& o, const std::string& path, const char* key, bool fallback) const {
+    auto it = o.find(key);
+    if (it == o.end()) return fallback;
+    if (!it->is_boolean()) Fail(path + "." + key, "expected true or false");
+    return it->get<bool>();
+  }
+  const json& Array(const json& o, const std::string& path, const char* key) const {
+    const json& v = Member(o, path, key);
+    if (!v.is_array()) Fail(path + "." + key, "expected an array");
+    return v;
+  }
+
+ private:
+  std::string file_;
+};
+
+std::optional<Termination> TerminationFromString(const std::string& s) {
+  for (Termination t : {Termination::kPosition, Termination::kForce, Termination::kTime}) {
+    if (s == ToString(t)) return t;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+const PredictedMotion* Predictions::Find(int line, int col) const {
+  for (const PredictedMotion& m : motions) {
+    if (m.source.line == line && m.source.col == col) return &m;
+  }
+  return nullptr;
+}
+
+bool FeatureMatches(const std::string& predicted, const std::string& observed) {
+  auto split = [](const std::string& s) {
+    std::vector<std::string> parts;
+    std::stringstream in(s);
+    for (std::string p; std::getline(in, p, '/');) parts.push_back(p);
+    return parts;
+  };
+  const std::vector<std::string> p = split(predicted);
+  const std::vector<std::string> o = split(observed);
+  if (p.empty() || p.size() > o.size()) return false;
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    if (i >= p.size()) return false;
+    if (p[i] != "*" && p[i] != o[i]) return false;
+  }
+  return true;
+}
+
+Predictions PredictionsFromJsonText(const std::string& text, const std::string& file) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;
+    throw InputError(LocationOf(file, text, byte),
+                     std::string("invalid JSON: ") + e.what() + " (expected a predictions object)");
+  }
+  const Reader r(file);
+  Predictions out;
+  if (!root.is_object()) r.Fail("(top)", "expected an object with 'program' and 'motions'");
+  out.program = r.String(root, "(top)", "program");
+  const json& motions = r.Array(root, "(top)", "motions");
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    const std::string path = "motions[" + std::to_string(i) + "]";
+    const json& m = motions[i];
+    PredictedMotion pm;
+    pm.source.file = out.program;
+    pm.source.line = static_cast<int>(r.Number(m, path, "line"));
+    pm.source.col = static_cast<int>(r.Number(m, path, "col"));
+    if (m.contains("step")) pm.step = r.String(m, path, "step");
+    const json& expected = r.Array(m, path, "expected");
+    for (const json& e : expected) {
+      const std::optional<Termination> t =
+          e.is_string() ? TerminationFromString(e.get<std::string>()) : std::nullopt;
+      if (!t) r.Fail(path + ".expected", "expected \"POSITION\", \"FORCE\" or \"TIME\"");
+      pm.expected.push_back(*t);
+    }
+    const json& contacts = r.Array(m, path, "contacts");
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const std::string cpath = path + ".contacts[" + std::to_string(k) + "]";
+      const json& c = contacts[k];
+      PredictedContact pc;
+      pc.a = r.String(c, cpath, "a");
+      pc.b = r.String(c, cpath, "b");
+      const std::string axis = r.String(c, cpath, "axis");
+      const std::optional<Axis> ax = AxisFromString(axis);
+      if (!ax) r.Fail(cpath + ".axis", "unknown axis '" + axis + "' (X, Y, Z, RZ, G, VRY, VG)");
+      pc.axis = *ax;
+      pc.min = r.Number(c, cpath, "min");
+      pc.max = r.Number(c, cpath, "max");
+      if (pc.min > pc.max) r.Fail(cpath, "min is larger than max");
+      pc.desired = r.Bool(c, cpath, "desired", false);
+      pc.ambiguous = r.Bool(c, cpath, "ambiguous", false);
+      pc.unavoidable = r.Bool(c, cpath, "unavoidable", false);
+      pm.contacts.push_back(pc);
+    }
+    out.motions.push_back(std::move(pm));
+  }
+  return out;
+}
+
+Predictions LoadPredictions(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(SourceLocation{path}, "cannot open the predictions file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return PredictionsFromJsonText(buffer.str(), path);
+}
+
+std::string PredictionsToJsonText(const Predictions& predictions) {
+  json motions = json::array();
+  for (const PredictedMotion& m : predictions.motions) {
+    json expected = json::array();
+    for (Termination t : m.expected) expected.push_back(ToString(t));
+    json contacts = json::array();
+    for (const PredictedContact& c : m.contacts) {
+      contacts.push_back({{"a", c.a},
+                          {"b", c.b},
+                          {"axis", std::string(ToString(c.axis))},
+                          {"min", c.min},
+                          {"max", c.max},
+                          {"desired", c.desired},
+                          {"ambiguous", c.ambiguous},
+                          {"unavoidable", c.unavoidable}});
+    }
+    motions.push_back({{"line", m.source.line},
+                       {"col", m.source.col},
+                       {"step", m.step},
+                       {"expected", expected},
+                       {"contacts", contacts}});
+  }
+  return json{{"program", predictions.program}, {"motions", motions}}.dump(2) + "\n";
+}
+
+}  // namespace lama

@@ -1,0 +1,60 @@
+#pragma once
+// What the feedback planner predicts of a program (thesis V.2.2, V.3.1-V.3.2; issue #7 writes it,
+// issue #9 checks it): for every generated motion, where it is in the program, how it should end,
+// and each contact it may make - the two features, the range of the motion's axis over which the
+// contact can begin, and whether it is desired or accidental, ambiguous (its range overlaps
+// another contact's along the motion, Fig 5.13) or unavoidable.
+//
+// The file format (predictions.json) is documented in docs/predictions.md. Axis ranges are in
+// robot axis coordinates (docs/notation.md: T's x, y, z in inches; rz in radians), so that the
+// validation step can compare them with the simulator's ground truth without the program's
+// LOCAL-REF.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/model/robot_model.h"
+#include "robots/robot.h"
+
+namespace lama {
+
+struct PredictedContact {
+  std::string a;  // "PART/COMPONENT/FEATURE" (COMPONENT or FEATURE may be "*": any)
+  std::string b;
+  Axis axis = Axis::kX;  // the motion's axis the range is on
+  double min = 0.0;      // the range of the axis value at which the contact can begin
+  double max = 0.0;
+  bool desired = false;  // false: accidental (the program's COND raises ERROR on it)
+  bool ambiguous = false;
+  bool unavoidable = false;
+};
+
+struct PredictedMotion {
+  SourceLocation source;  // the generated CHANGE / MOVE / SIMULT form (file, line, col)
+  std::string step;       // plan step and strategy step it comes from ("INSERT PIN ROD / LAND")
+  // The terminations the planner expects (POSITION when nothing is touched, FORCE when a desired
+  // contact ends it; both when a contact is possible but not certain).
+  std::vector<Termination> expected;
+  std::vector<PredictedContact> contacts;
+};
+
+struct Predictions {
+  std::string program;  // the program file the locations refer to
+  std::vector<PredictedMotion> motions;
+
+  // The prediction for the motion at `line`:`col`, or nullptr.
+  const PredictedMotion* Find(int line, int col) const;
+};
+
+// Reads predictions.json; throws InputError naming the file, the line and column of the JSON
+// text and what was expected.
+Predictions LoadPredictions(const std::string& path);
+Predictions PredictionsFromJsonText(const std::string& text, const std::string& file);
+std::string PredictionsToJsonText(const Predictions& predictions);
+
+// Whether an observed feature name ("PISTON-ROD/PIN-END-CYL/BOTTOM") is covered by a predicted one
+// ("PISTON-ROD/PIN-END-CYL/BOTTOM", "PISTON-ROD/*/*", "PISTON-ROD/PIN-END-CYL/*").
+bool FeatureMatches(const std::string& predicted, const std::string& observed);
+
+}  // namespace lama

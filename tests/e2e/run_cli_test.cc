@@ -1,0 +1,186 @@
+// lama run end to end (issue #9): result.json, validation against predictions, faults, frames.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tests/e2e/cli_runner.h"
+
+namespace lama::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const char* kScenario = "scenarios/rod_on_pin.yaml";
+const char* kProgram = "tests/data/run/land.llama";
+const char* kPredictions = "tests/data/run/land_predictions.json";
+
+std::string OutDir(const std::string& name) {
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "run_cli_test" / name;
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+std::string TempFile(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "run_cli_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return (dir / name).string();
+}
+
+json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return json::parse(in);
+}
+
+// The rod-on-pin scenario without its goal (the landing alone cannot meet it).
+std::string GoallessScenario() {
+  return TempFile("no_goal.yaml", "lama: scenario\nname: no-goal\nscene: " +
+                                      SourcePath("scenes/rod_over_pin.yaml") +
+                                      "\nrobot: " + SourcePath("robots/little_robot.yaml") +
+                                      "\ndescription: '(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD "
+                                      "SMALL-END-HOLE])'\n");
+}
+
+TEST(RunCliTest, WritesEveryResultFileAndMatchesThePredictedLanding) {
+  const std::string out = OutDir("land");
+  CliResult r = RunLama({"run", GoallessScenario(), "--program", kProgram, "--predictions",
+                         kPredictions, "--out", out, "--seed", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* f : {"program.llama", "predictions.json", "trace.jsonl", "result.json"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  }
+  const json j = ReadJson(out + "/result.json");
+  for (const char* key : {"success", "goal_met", "seed", "error", "contacts", "sim_time_s",
+                          "wall_time_s", "motions"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j.at("success"), true);
+  EXPECT_TRUE(j.at("goal_met").is_null());
+  EXPECT_EQ(j.at("seed"), 3);
+  EXPECT_TRUE(j.at("error").is_null());
+  EXPECT_EQ(j.at("contacts").at("predicted"), 1);
+  EXPECT_EQ(j.at("contacts").at("matched"), 1);
+  EXPECT_EQ(j.at("contacts").at("missed"), 0);
+  ASSERT_EQ(j.at("motions").size(), 3u);
+  const json& land = j.at("motions")[2];
+  EXPECT_EQ(land.at("line"), 8);
+  EXPECT_EQ(land.at("observed").at("termination"), "FORCE");
+  EXPECT_EQ(land.at("predicted").at("step"), "LAND");
+  EXPECT_GT(j.at("sim_time_s").get<double>(), 0.1);
+  // The table on the terminal names the motions.
+  EXPECT_NE(r.out.find("8:1"), std::string::npos);
+}
+
+TEST(RunCliTest, TheGoalDecidesTheExitCode) {
+  const std::string out = OutDir("goal");
+  CliResult r = RunLama({"run", kScenario, "--program", kProgram, "--predictions", kPredictions,
+                         "--out", out, "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("goal_met"), false);  // landed on the tip, not on the pin
+  EXPECT_EQ(j.at("success"), false);
+  EXPECT_EQ(j.at("validation_passed"), true);
+}
+
+TEST(RunCliTest, AMissedDesiredContactFailsValidation) {
+  std::ifstream in(SourcePath(kPredictions));
+  json p = json::parse(in);
+  // Predict the landing much further on: the contact happens outside the range.
+  p["motions"][2]["contacts"][0]["min"] = 2.0;
+  p["motions"][2]["contacts"][0]["max"] = 2.1;
+  const std::string predictions = TempFile("far.json", p.dump());
+  const std::string out = OutDir("missed");
+  CliResult r = RunLama({"run", GoallessScenario(), "--program", kProgram, "--predictions",
+                         predictions, "--out", out, "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("validation_passed"), false);
+  EXPECT_EQ(j.at("contacts").at("missed"), 1);
+  EXPECT_EQ(j.at("contacts").at("unexpected"), 1);
+}
+
+TEST(RunCliTest, ARaisedErrorIsLocatedInResultJson) {
+  // A fault the program's check catches: the pin missing from the vise, so the landing finds
+  // nothing.
+  const std::string out = OutDir("missing");
+  CliResult r = RunLama({"run", kScenario, "--program", kProgram, "--out", out, "--inject",
+                         "missing:PISTON-PIN", "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = ReadJson(out + "/result.json");
+  ASSERT_FALSE(j.at("error").is_null());
+  EXPECT_EQ(j.at("error").at("message"), "no landing");
+  EXPECT_EQ(j.at("error").at("line"), 9);
+  EXPECT_EQ(j.at("faults")[0], "missing:PISTON-PIN");
+}
+
+TEST(RunCliTest, SameSeedSameTrace) {
+  auto trace = [&](const std::string& name, const std::string& seed) {
+    const std::string out = OutDir(name);
+    RunLama({"run", GoallessScenario(), "--program", kProgram, "--out", out, "--seed", seed});
+    std::ifstream in(out + "/trace.jsonl");
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string a = trace("seed_a", "5");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, trace("seed_b", "5"));
+  EXPECT_NE(a, trace("seed_c", "6"));
+}
+
+TEST(RunCliTest, FramesAtTheRequestedRate) {
+  const std::string out = OutDir("frames");
+  CliResult r = RunLama({"run", GoallessScenario(), "--program", kProgram, "--out", out, "--frames",
+                         "--fps", "10", "--size", "160x120", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(out + "/frames")) {
+    if (e.path().extension() == ".png") ++pngs;
+  }
+  EXPECT_EQ(pngs, j.at("frames").get<int>());
+  // One frame per tenth of a simulated second, and one more for the end.
+  const double t = j.at("sim_time_s").get<double>();
+  EXPECT_GE(pngs, static_cast<int>(t * 10));
+  EXPECT_LE(pngs, static_cast<int>(t * 10) + 2);
+}
+
+TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
+  const std::string out = OutDir("bad");
+  struct Case {
+    std::vector<std::string> extra;
+    std::string message;
+  };
+  const std::string bad_json = TempFile("bad.json", "{\"program\": \"x\",\n \"motions\": [}\n");
+  const std::string bad_axis =
+      TempFile("axis.json",
+               R"({"program": "x", "motions": [{"line": 1, "col": 1, "expected": [], "contacts": [)"
+               R"({"a": "A", "b": "B", "axis": "Q", "min": 0, "max": 1}]}]})");
+  const std::vector<Case> cases = {
+      {{"--inject", "offset:PISTON-PIN=1,2"}, "three offsets"},
+      {{"--inject", "shake:3"}, "unknown fault 'shake'"},
+      {{"--inject", "grip:-1"}, "factor >= 0"},
+      {{"--inject", "offset:NO-SUCH=0,0,1"}, "NO-SUCH"},
+      {{"--predictions", bad_json}, "bad.json:2:"},
+      {{"--predictions", bad_axis}, "unknown axis 'Q'"},
+      {{"--size", "100"}, "WIDTHxHEIGHT"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = {"run", kScenario, "--program", kProgram, "--out", out};
+    args.insert(args.end(), c.extra.begin(), c.extra.end());
+    CliResult r = RunLama(args);
+    EXPECT_EQ(r.exit_code, 2) << c.message << ": " << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(fs::path(out) / "result.json"));
+  // No program and nothing to compile it from.
+  EXPECT_EQ(RunLama({"run", kScenario}).exit_code, 3);
+}
+
+}  // namespace
+}  // namespace lama::testing

@@ -1,0 +1,117 @@
+// Predictions files and their validation against trace records (issue #9).
+
+#include "llama_runtime/validation.h"
+
+#include <gtest/gtest.h>
+
+#include "engine/common/error.h"
+
+namespace lama {
+namespace {
+
+llama::MotionRecord Record(int index, int line, Termination t,
+                           std::vector<ObservedContact> contacts) {
+  llama::MotionRecord r;
+  r.index = index;
+  r.source = SourceLocation{"p.llama", line, 1};
+  r.result.termination = t;
+  r.has_ground_truth = true;
+  r.contacts = std::move(contacts);
+  return r;
+}
+
+ObservedContact Seen(const std::string& a, const std::string& b, double x) {
+  ObservedContact c;
+  c.a = a;
+  c.b = b;
+  c.axes_at_first[static_cast<std::size_t>(Axis::kX)] = x;
+  return c;
+}
+
+Predictions Landing() {
+  return PredictionsFromJsonText(R"({"program": "p.llama", "motions": [
+      {"line": 2, "col": 1, "expected": ["FORCE"], "contacts": [
+        {"a": "ROD/END/*", "b": "PIN/PIN/TOP", "axis": "X", "min": 1.0, "max": 1.1,
+         "desired": true}]}]})",
+                                 "p.json");
+}
+
+TEST(FeatureMatchTest, WildcardsCoverOneLevelEach) {
+  EXPECT_TRUE(FeatureMatches("ROD/END/BOTTOM", "ROD/END/BOTTOM"));
+  EXPECT_TRUE(FeatureMatches("ROD/END/*", "ROD/END/BOTTOM"));
+  EXPECT_TRUE(FeatureMatches("ROD/*/*", "ROD/BAR/LEFT"));
+  EXPECT_FALSE(FeatureMatches("ROD/END/*", "ROD/BAR/LEFT"));
+  EXPECT_FALSE(FeatureMatches("ROD/END", "ROD/END/BOTTOM"));
+  EXPECT_FALSE(FeatureMatches("ROD/END/BOTTOM/X", "ROD/END/BOTTOM"));
+  EXPECT_TRUE(FeatureMatches("TABLE/TOP", "TABLE/TOP"));
+}
+
+TEST(ValidationTest, AContactInItsRangeMatchesInEitherOrder) {
+  const ValidationReport r = Validate(
+      Landing(), {Record(1, 2, Termination::kForce, {Seen("PIN/PIN/TOP", "ROD/END/BOTTOM", 1.05)})},
+      0.0);
+  EXPECT_EQ(r.matched, 1);
+  EXPECT_EQ(r.unexpected, 0);
+  EXPECT_EQ(r.missed, 0);
+  EXPECT_TRUE(r.passed());
+}
+
+TEST(ValidationTest, OutOfRangeIsUnexpectedAndTheDesiredOneMissed) {
+  const ValidationReport r = Validate(
+      Landing(), {Record(1, 2, Termination::kForce, {Seen("ROD/END/BOTTOM", "PIN/PIN/TOP", 1.2)})},
+      0.05);
+  EXPECT_EQ(r.matched, 0);
+  EXPECT_EQ(r.unexpected, 1);
+  EXPECT_EQ(r.missed, 1);
+  EXPECT_FALSE(r.passed());
+  // Within the tolerance it matches.
+  EXPECT_EQ(
+      Validate(Landing(),
+               {Record(1, 2, Termination::kForce, {Seen("ROD/END/BOTTOM", "PIN/PIN/TOP", 1.12)})},
+               0.05)
+          .matched,
+      1);
+}
+
+TEST(ValidationTest, WrongTerminationFailsAndUnpredictedMotionsOnlyList) {
+  const ValidationReport r =
+      Validate(Landing(),
+               {Record(1, 2, Termination::kPosition, {Seen("ROD/END/BOTTOM", "PIN/PIN/TOP", 1.05)}),
+                Record(2, 7, Termination::kPosition, {Seen("ROD/BAR/LEFT", "TABLE/TOP", 0.0)})},
+               0.0);
+  ASSERT_EQ(r.motions.size(), 2u);
+  EXPECT_FALSE(r.motions[0].termination_ok);
+  EXPECT_FALSE(r.motions[1].predicted);
+  EXPECT_TRUE(r.motions[1].termination_ok);
+  EXPECT_EQ(r.unexpected, 1);
+  EXPECT_FALSE(r.passed());
+}
+
+TEST(PredictionsTest, RoundTripAndLocatedErrors) {
+  const Predictions p = Landing();
+  const Predictions q = PredictionsFromJsonText(PredictionsToJsonText(p), "q.json");
+  ASSERT_EQ(q.motions.size(), 1u);
+  EXPECT_EQ(q.motions[0].contacts[0].a, "ROD/END/*");
+  EXPECT_DOUBLE_EQ(q.motions[0].contacts[0].max, 1.1);
+  EXPECT_TRUE(q.motions[0].contacts[0].desired);
+  try {
+    PredictionsFromJsonText("{\"program\": \"p\",\n  \"motions\": 3}", "e.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("motions: expected an array"), std::string::npos)
+        << e.what();
+  }
+  try {
+    PredictionsFromJsonText("{\n  \"program\": }", "e.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("e.json:2:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(PredictionsFromJsonText(R"({"program": "p", "motions": [{"line": 1, "col": 1,
+      "expected": ["SOON"], "contacts": []}]})",
+                                       "e.json"),
+               InputError);
+}
+
+}  // namespace
+}  // namespace lama
