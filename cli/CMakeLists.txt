@@ -23,7 +23,7 @@ target_link_libraries(lama_cli_lib PUBLIC lama_constraint_ranges)
 # lama run (issue #9): the regression run with validation, faults, frames and video; the pipeline
 # is a library for lama montecarlo (issue #10).
 lama_library(lama_run_pipeline SOURCES run_pipeline.cc
-  DEPS lama_validation lama_sim_robot lama_render lama_goal lama_model nlohmann_json::nlohmann_json
+  DEPS lama_validation lama_sim_robot lama_render lama_goal lama_common lama_model nlohmann_json::nlohmann_json
        fmt::fmt)
 target_link_libraries(lama_run_pipeline PUBLIC lama_cli_lib)
 lama_library(lama_cli_run SOURCES cmd_run.cc DEPS lama_run_pipeline CLI11::CLI11)

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/common/atomic_file.h"
 #include "engine/geometry/part.h"
 #include "engine/geometry/rigid_transform.h"
 #include "engine/model/robot_model.h"
@@ -19,8 +20,7 @@ nlohmann::json PartToJson(const Part& part, const SceneModel* scene);
 nlohmann::json SceneToJson(const SceneModel& scene);
 nlohmann::json RobotToJson(const RobotModel& robot);
 
-// Writes `contents` to `path` atomically: a temporary file in the same directory, flushed and
-// renamed over the target. Throws InputError when the directory cannot be written.
-void WriteFileAtomically(const std::string& path, const std::string& contents);
+// engine/common/atomic_file.h
+using lama::WriteFileAtomically;
 
 }  // namespace lama::cli

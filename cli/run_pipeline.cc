@@ -1,12 +1,15 @@
 #include "cli/run_pipeline.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -19,6 +22,7 @@
 #include "llama_runtime/trace.h"
 #include "renders/frame_recorder.h"
 #include "renders/frame_sink.h"
+#include "renders/png_io.h"
 #include "renders/progress.h"
 #include "renders/renderer.h"
 #include "renders/video_writer.h"
@@ -73,9 +77,12 @@ class StatementTracker : public Robot {
 class CollectingSink : public llama::TraceSink {
  public:
   explicit CollectingSink(const RobotModel& robot) : lines_(robot) {}
+  // Called at the end of every motion with its index (for key frames).
+  std::function<void(int)> on_motion_end;
   void OnMotion(const llama::MotionRecord& r) override {
     records_.push_back(r);
     lines_.OnMotion(r);
+    if (on_motion_end) on_motion_end(r.index);
   }
   std::vector<llama::MotionRecord>& records() { return records_; }
   const std::string& text() const { return lines_.text(); }
@@ -92,7 +99,23 @@ std::vector<std::string> ReadLines(const std::string& path) {
   return lines;
 }
 
-// The frames of a run: snapshots from the simulator, the statement running, observed contacts.
+// Keeps the latest frame, to save as the key frame of a motion when it ends.
+class LastFrame : public render::FrameSink {
+ public:
+  void Write(const render::Image& frame, int /*index*/, double /*time_s*/) override {
+    last_ = frame;
+    has_ = true;
+  }
+  bool has() const { return has_; }
+  const render::Image& image() const { return last_; }
+
+ private:
+  render::Image last_;
+  bool has_ = false;
+};
+
+// The frames of a run: snapshots from the simulator, the statement running, observed contacts;
+// with them the wrist readings for the report's force plot.
 class FrameProducer {
  public:
   FrameProducer(const Scenario& scenario, const RenderRequest& request, const std::string& out_dir,
@@ -122,6 +145,7 @@ class FrameProducer {
                                                      request.width, request.height, request.fps);
       recorder_->AddSink(video_.get());
     }
+    recorder_->AddSink(&last_frame_);
     if (request.progress) {
       progress_ = std::make_unique<render::Progress>(
           std::cerr, render::Progress::IsTerminal(stderr), "frames");
@@ -131,13 +155,26 @@ class FrameProducer {
 
   void set_tracker(const StatementTracker* tracker) { tracker_ = tracker; }
 
-  bool Wants(double time_s) const { return recorder_->WantsFrame(time_s); }
-
   void Offer(const WorldSnapshot& w) {
+    forces_.push_back(
+        render::ForceSample{w.time_s, w.reading.x, w.reading.y, w.reading.z, w.reading.r});
     if (!w.contacts.empty()) focus_ = w.contacts.front().point_T;
+    if (!recorder_->WantsFrame(w.time_s)) return;
     last_ = ToRender(w);
     recorder_->Offer(last_);
   }
+
+  // Saves the latest frame as DIR/keyframes/motion_NNN.png; returns its path relative to DIR,
+  // or "" when no frame has been rendered yet.
+  std::string SaveKeyFrame(const std::string& out_dir, int motion) {
+    if (!last_frame_.has()) return "";
+    const std::string rel = fmt::format("keyframes/motion_{:03d}.png", motion);
+    fs::create_directories(fs::path(out_dir) / "keyframes");
+    render::WritePng((fs::path(out_dir) / rel).string(), last_frame_.image());
+    return rel;
+  }
+
+  const std::vector<render::ForceSample>& forces() const { return forces_; }
 
   int Finish() {
     recorder_->Finish(&last_);
@@ -181,6 +218,8 @@ class FrameProducer {
   std::unique_ptr<render::PngSequenceWriter> pngs_;
   std::unique_ptr<render::VideoWriter> video_;
   std::unique_ptr<render::Progress> progress_;
+  LastFrame last_frame_;
+  std::vector<render::ForceSample> forces_;
   const StatementTracker* tracker_ = nullptr;
   std::optional<Eigen::Vector3d> focus_;
   render::RenderSnapshot last_;
@@ -269,6 +308,85 @@ json ResultJson(const RunRequest& req, const RunOutcome& o, const Predictions& p
   return r;
 }
 
+std::string JoinTerminations(const std::vector<Termination>& ts) {
+  std::string s;
+  for (Termination t : ts) s += (s.empty() ? "" : "|") + std::string(ToString(t));
+  return s;
+}
+
+render::ReportData MakeReport(const RunRequest& req, const Scenario& scenario, const RunOutcome& o,
+                              const Predictions& predictions,
+                              const std::map<int, std::string>& keyframes,
+                              const std::vector<render::ForceSample>& forces) {
+  render::ReportData d;
+  d.title = fmt::format("lama run: {} (seed {})", scenario.name, req.seed);
+  const bool finished = o.program.status == llama::RunResult::Status::kFinished;
+  d.success = o.exit_code == 0;
+  d.summary = {
+      {"scenario", req.scenario_path},
+      {"program", req.program_path},
+      {"predictions", req.predictions_path.empty() ? "none" : req.predictions_path},
+      {"seed", std::to_string(req.seed)},
+      {"noise", req.noise ? "on" : "off"},
+      {"faults", req.faults.empty() ? "none" : fmt::format("{}", fmt::join(req.faults, ", "))},
+      {"program outcome",
+       finished ? "finished"
+                : "stopped at " + o.program.where.ToString() + ": " + o.program.message},
+      {"goal", (o.goal_met ? (*o.goal_met ? "met: " : "NOT met: ") : "") + o.goal_explanation},
+      {"validation",
+       fmt::format("{}: {} predicted, {} observed, {} matched, {} unexpected, {} "
+                   "missed",
+                   o.validation.passed() ? "passed" : "FAILED", o.validation.predicted,
+                   o.validation.observed, o.validation.matched, o.validation.unexpected,
+                   o.validation.missed)},
+      {"time", fmt::format("{:.3f} s simulated in {:.3f} s wall", o.sim_time_s, o.wall_time_s)},
+  };
+  if (scenario.plan) {
+    for (const AssemblyStep& step : *scenario.plan) d.plan += step.form.ToString() + "\n";
+  }
+  d.program = ReadLines(req.program_path);
+  if (o.program.status == llama::RunResult::Status::kRaised) {
+    d.error_line = o.program.where.line;
+    d.error_message = o.program.message;
+  }
+  for (std::size_t i = 0; i < o.records.size() && i < o.validation.motions.size(); ++i) {
+    const llama::MotionRecord& rec = o.records[i];
+    const MotionValidation& mv = o.validation.motions[i];
+    render::ReportMotion m;
+    m.index = rec.index;
+    m.line = rec.source.line;
+    m.col = rec.source.col;
+    m.start_s = rec.result.start_time_s;
+    m.end_s = rec.result.end_time_s;
+    m.statement = rec.statement;
+    if (const PredictedMotion* pm = predictions.Find(rec.source.line, rec.source.col)) {
+      m.step = pm->step;
+      m.expected = JoinTerminations(pm->expected);
+      if (m.expected.empty()) m.expected = "any";
+    }
+    m.observed = ToString(mv.observed);
+    m.termination_ok = mv.termination_ok;
+    auto first_time = [&](const std::string& a, const std::string& b) {
+      for (const ObservedContact& c : rec.contacts) {
+        if (c.a == a && c.b == b) return c.first_time_s;
+      }
+      return m.end_s;
+    };
+    for (const ContactVerdict& v : mv.matched) {
+      m.contacts.push_back({v.a, v.b, first_time(v.a, v.b), "matched"});
+    }
+    for (const ContactVerdict& v : mv.unexpected) {
+      m.contacts.push_back({v.a, v.b, first_time(v.a, v.b), "unexpected"});
+    }
+    for (const ContactVerdict& v : mv.missed) m.contacts.push_back({v.a, v.b, m.end_s, "missed"});
+    if (auto it = keyframes.find(rec.index); it != keyframes.end()) m.keyframe = it->second;
+    d.motions.push_back(std::move(m));
+  }
+  d.forces = forces;
+  if (req.render.video) d.video = "video.mp4";
+  return d;
+}
+
 }  // namespace
 
 void InjectFault(const std::string& fault, SimulationOptions* options) {
@@ -349,19 +467,26 @@ RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
     fs::create_directories(out_dir);
     frames =
         std::make_unique<FrameProducer>(scenario, req.render, out_dir, ReadLines(req.program_path));
+    // Every frame's step, and at least 200 wrist samples a second for the force plot.
     const double dt = sim.world.time_step_s;
-    sim.snapshot_every_steps =
-        std::max(1, static_cast<int>(std::floor(1.0 / (req.render.fps * dt))));
+    const int per_frame = static_cast<int>(std::floor(1.0 / (req.render.fps * dt)));
+    const int per_sample = static_cast<int>(std::floor(1.0 / (200.0 * dt)));
+    sim.snapshot_every_steps = std::max(1, std::min(per_frame, per_sample));
     FrameProducer* f = frames.get();
-    sim.on_snapshot = [f](const WorldSnapshot& w) {
-      if (f->Wants(w.time_s)) f->Offer(w);
-    };
+    sim.on_snapshot = [f](const WorldSnapshot& w) { f->Offer(w); };
   }
 
   std::unique_ptr<SimulatedLittleRobot> robot = MakeSimulatedLittleRobot(scenario, sim);
   StatementTracker tracked(*robot);
   if (frames) frames->set_tracker(&tracked);
   CollectingSink sink(scenario.robot);
+  std::map<int, std::string> keyframes;
+  if (frames) {
+    FrameProducer* f = frames.get();
+    sink.on_motion_end = [f, &keyframes, &out_dir](int index) {
+      keyframes[index] = f->SaveKeyFrame(out_dir, index);
+    };
+  }
 
   RunOutcome o;
   o.program = llama::RunProgram(*checked.program, tracked, params, &sink);
@@ -382,6 +507,7 @@ RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
   // Without a goal in the scenario there is nothing to meet: the program and the validation decide.
   o.exit_code = finished && o.goal_met.value_or(true) && o.validation.passed() ? 0 : 1;
   o.result = ResultJson(req, o, predictions);
+  if (frames) o.report = MakeReport(req, scenario, o, predictions, keyframes, frames->forces());
   return o;
 }
 
@@ -397,6 +523,7 @@ void WriteRunFiles(const RunRequest& req, const RunOutcome& o, const std::string
   if (!req.predictions_path.empty()) copy(req.predictions_path, "predictions.json");
   WriteFileAtomically((fs::path(dir) / "trace.jsonl").string(), o.trace_jsonl);
   WriteFileAtomically((fs::path(dir) / "result.json").string(), o.result.dump(2) + "\n");
+  if (o.report) render::WriteReport(*o.report, dir);
 }
 
 std::string ValidationTable(const RunOutcome& o) {

@@ -18,6 +18,7 @@
 #include "engine/model/scenario.h"
 #include "llama_runtime/interpreter.h"
 #include "llama_runtime/validation.h"
+#include "renders/report.h"
 #include "robots/simulated_little_robot.h"
 
 namespace lama::cli {
@@ -30,6 +31,9 @@ struct RenderRequest {
   double fps = 25.0;               // frames per simulated second
   std::string camera = "closeup";  // "overview" or "closeup"
   bool progress = true;            // progress lines on stderr
+  // report.html with force plots, the contact timeline and key frames (docs/run.md); written
+  // whenever frames or a video are.
+  bool report() const { return frames || video; }
 };
 
 struct RunRequest {
@@ -58,6 +62,7 @@ struct RunOutcome {
   double wall_time_s = 0.0;
   int frames = 0;
   nlohmann::json result;  // result.json
+  std::optional<render::ReportData> report;
 };
 
 // Applies one fault: "offset:PART=DX,DY,DZ" (in; the true initial pose moved beyond its declared
@@ -70,8 +75,9 @@ void InjectFault(const std::string& fault, SimulationOptions* options);
 // program's check errors are reported through it too, located at FILE:LINE:COL).
 RunOutcome ExecuteRun(const RunRequest& request, const std::string& out_dir);
 
-// Writes DIR/program.llama, DIR/predictions.json (when given), DIR/trace.jsonl and
-// DIR/result.json, each whole or not at all.
+// Writes DIR/program.llama, DIR/predictions.json (when given), DIR/trace.jsonl,
+// DIR/result.json and, with frames or video, DIR/report.html with its plots; each whole or not at
+// all.
 void WriteRunFiles(const RunRequest& request, const RunOutcome& outcome, const std::string& dir);
 
 // The per-motion validation table for the terminal.

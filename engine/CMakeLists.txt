@@ -1,4 +1,4 @@
-lama_library(lama_common SOURCES common/error.cc)
+lama_library(lama_common SOURCES common/error.cc common/atomic_file.cc)
 
 lama_library(lama_geometry
   SOURCES geometry/rigid_transform.cc geometry/primitive.cc geometry/feature.cc geometry/part.cc

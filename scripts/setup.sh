@@ -14,6 +14,7 @@ PACKAGES=(
   libosmesa6-dev      # offscreen OpenGL rendering (no X server, no GPU)
   libpng-dev          # PNG frames
   ffmpeg              # H.264 MP4 videos from the frames
+  chromium            # headless browser test of report.html (tests/render/report_browser_test.cc)
   libgtest-dev        # GoogleTest unit, golden and end-to-end tests
   libgmock-dev        # GoogleMock (comes with GoogleTest)
   libbenchmark-dev    # Google Benchmark programs in bench/

@@ -86,3 +86,11 @@ add_dependencies(run_cli_test lama)
 lama_test(validation_test LABEL llama
   SOURCES llama/validation_test.cc
   DEPS lama_validation)
+# report.html: unit tests, and the page in headless Chromium (issue #9).
+lama_test(report_test LABEL render
+  SOURCES render/report_test.cc
+  DEPS lama_render)
+lama_test(report_browser_test LABEL render LABELS e2e
+  SOURCES render/report_browser_test.cc
+  DEPS lama_cli_runner)
+add_dependencies(report_browser_test lama)
