@@ -137,8 +137,21 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
         hi = std::min(hi, t);
       }
     }
-    if (l1 < l0) continue;  // the pin lies beside another piece's face
     auto gap_at = [&](double t) { return w - u.dot(base + a * t); };
+    if (l1 < l0) {
+      // The generator nearest this face lies beside it: in the hole, the pin is near another
+      // piece's face. But a pin outside the hole, beside it (its tip on the end face around the
+      // mouth), also has its generator beside most faces; it then crosses this face's plane
+      // where it overlaps the hole's length, which no pin inside the hole can (the faces bound a
+      // convex prism): the rim on the pin's end is GJK's case.
+      const double s0 = std::max(-h, e0);
+      const double s1 = std::min(h, e1);
+      const double tip = e0 > h ? h : -h;
+      if (s1 >= s0 ? std::min(gap_at(s0), gap_at(s1)) < -cs.exact_edge_tolerance
+                   : gap_at(tip) < -cs.exact_edge_tolerance)
+        return false;
+      continue;
+    }
     // The pin's axis must be well inside the hole, not beside the piece.
     auto axis_inside = [&](double t) { return w - u.dot(c + a * t) >= 0.5 * r; };
     const double t0 = std::max(l0, e0);
