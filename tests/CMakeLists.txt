@@ -78,3 +78,12 @@ lama_test(where_cli_test LABEL constraints
   SOURCES constraints/where_cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(where_cli_test lama)
+# Issue #4's study of the rod-on-pin examples on the Bullet robot: 3 seeds always, 20 seeds slow.
+lama_test(e2e_rod_on_pin_study_test LABEL e2e
+  SOURCES e2e/rod_on_pin_study_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(e2e_rod_on_pin_study_test lama)
+lama_test(e2e_rod_on_pin_study_full_test LABEL slow
+  SOURCES e2e/rod_on_pin_study_full_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(e2e_rod_on_pin_study_full_test lama)
