@@ -58,10 +58,9 @@ class ReportBrowserTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(work_);
     fs::create_directories(work_);
-    run_ = RunLama({"run", "scenarios/rod_on_pin.yaml", "--program",
-                    "tests/data/run/land.llama", "--predictions",
-                    "tests/data/run/land_predictions.json", "--out", (work_ / "run").string(),
-                    "--video", "--size", "320x240", "--fps", "10"});
+    run_ = RunLama({"run", "scenarios/rod_on_pin.yaml", "--program", "tests/data/run/land.llama",
+                    "--predictions", "tests/data/run/land_predictions.json", "--out",
+                    (work_ / "run").string(), "--video", "--size", "320x240", "--fps", "10"});
   }
   fs::path work_;
   CliResult run_;
