@@ -22,3 +22,8 @@ target_compile_definitions(physics_fit_study PRIVATE LAMA_SOURCE_DIR="${PROJECT_
 add_executable(spatial_bench spatial_bench.cc)
 target_link_libraries(spatial_bench PRIVATE lama_options lama_constraint_ranges benchmark::benchmark)
 target_compile_definitions(spatial_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# A whole lama run, wall time and simulated time per wall second (issue #9: goal >= 50).
+add_executable(run_bench run_bench.cc)
+target_link_libraries(run_bench PRIVATE lama_run_pipeline benchmark::benchmark)
+target_include_directories(run_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(run_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
