@@ -20,3 +20,6 @@ target_link_libraries(lama PRIVATE lama_cli_physics)
 # lama where (issue #5): constraint ranges for users writing scenes.
 target_sources(lama_cli_lib PRIVATE cmd_where.cc)
 target_link_libraries(lama_cli_lib PUBLIC lama_constraint_ranges)
+# lama grasps, lama path (issue #6): grasp sets and collision-free paths.
+target_sources(lama_cli_lib PRIVATE pickplace_io.cc cmd_grasps.cc cmd_path.cc)
+target_link_libraries(lama_cli_lib PUBLIC lama_pickplace)

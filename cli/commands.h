@@ -14,5 +14,7 @@ void RegisterRender(CLI::App& app, Runner* run);
 void RegisterExec(CLI::App& app, Runner* run);
 void RegisterPhysicsCheck(CLI::App& app, Runner* run);
 void RegisterWhere(CLI::App& app, Runner* run);
+void RegisterGrasps(CLI::App& app, Runner* run);
+void RegisterPath(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

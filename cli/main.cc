@@ -24,6 +24,8 @@ int main(int argc, char** argv) {
   RegisterExec(app, &run);
   RegisterPhysicsCheck(app, &run);
   RegisterWhere(app, &run);
+  RegisterGrasps(app, &run);
+  RegisterPath(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
