@@ -22,3 +22,7 @@ target_compile_definitions(physics_fit_study PRIVATE LAMA_SOURCE_DIR="${PROJECT_
 add_executable(spatial_bench spatial_bench.cc)
 target_link_libraries(spatial_bench PRIVATE lama_options lama_constraint_ranges benchmark::benchmark)
 target_compile_definitions(spatial_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The grasp-set method against generate-and-test on Fig 4.20 (issue #6, thesis IV.1.1).
+add_executable(pickplace_bench pickplace_bench.cc)
+target_link_libraries(pickplace_bench PRIVATE lama_options lama_pickplace lama_model fmt::fmt)
+target_compile_definitions(pickplace_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

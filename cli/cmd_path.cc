@@ -46,7 +46,7 @@ RigidTransform ParseTo(const std::string& text, const RigidTransform& X_WP_start
   if (v.size() != 3 && v.size() != 4) {
     throw InputError({"--to", 1, 1}, "expected 3 or 4 numbers X,Y,Z[,RZ], got '" + text + "'");
   }
-  const double rz = v.size() == 4 ? FromDegrees(v[3]) : 0.0;
+  const double rz = v.size() == 4 ? Degrees(v[3]) : 0.0;
   return RigidTransform(RotationZ(rz) * X_WP_start.rotation(), Eigen::Vector3d(v[0], v[1], v[2]));
 }
 

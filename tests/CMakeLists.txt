@@ -80,6 +80,6 @@ lama_test(where_cli_test LABEL constraints
 add_dependencies(where_cli_test lama)
 # Pick and place (issue #6): grasp sets, pruning, choice, paths; Fig 4.20 (IV.8).
 lama_test(pickplace_test LABEL pickplace
-  SOURCES pickplace/fig4_20_test.cc
+  SOURCES pickplace/fig4_20_test.cc pickplace/path_test.cc pickplace/gset_test.cc
   DEPS lama_pickplace lama_model)
 target_compile_definitions(pickplace_test PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -112,7 +112,7 @@ TEST(Fig420, PinEndLgset2AccessibleOnceBarFitsAndFingersReach) {
       // ... and at the insertion start the fingers meet the piston (IV.8: "a contact between the
       // fingers and the sides of the piston"): the pin-end cannot provide the grasp.
       const std::vector<PrunedGset> at_insertion =
-          GraspSets(f.w, InsertionStart(f.scenario, f.poses, 0.03));
+          GraspSets(f.w, InsertionStart(f.scenario, f.poses, 0.01));
       const PrunedGset& there = Find(at_insertion, "PIN-END-CYL", GsetKind::kLgset2, "ends");
       EXPECT_NE(there.status(), GsetStatus::kClear);
       EXPECT_TRUE(std::any_of(there.blocked_by.begin(), there.blocked_by.end(),
@@ -173,8 +173,8 @@ TEST(Fig420, ChoiceOverTheOperation) {
   // IV.1.3 / IV.2: the ranges at the start, at the insertion start and over the insertion's
   // motion along the pin (onto 0.1 in of it), intersected; then IV.6's choice.
   Fig420 f;
-  const RigidTransform X_ins = InsertionStart(f.scenario, f.poses, 0.03);
-  const std::vector<PartMotion> op{{f.X_WP, {0, 0, 0}}, {X_ins, {0, 0, 0}}, {X_ins, {-0.13, 0, 0}}};
+  const RigidTransform X_ins = InsertionStart(f.scenario, f.poses, 0.01);
+  const std::vector<PartMotion> op{{f.X_WP, {0, 0, 0}}, {X_ins, {0, 0, 0}}, {X_ins, {-0.12, 0, 0}}};
   PruneOptions literal;
   literal.thesis_wrist_rule = true;
   // With the thesis's wrist rule the bar is ruled out and the shaft-end's LGSET[2] is chosen, as
