@@ -83,3 +83,7 @@ lama_test(pickplace_test LABEL pickplace
   SOURCES pickplace/fig4_20_test.cc pickplace/path_test.cc pickplace/gset_test.cc
   DEPS lama_pickplace lama_model)
 target_compile_definitions(pickplace_test PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+lama_test(pickplace_cli_test LABEL pickplace
+  SOURCES pickplace/cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(pickplace_cli_test lama)
