@@ -60,33 +60,32 @@ void RemoveHoleFootprints(const Part& part, Gset* g) {
   }
 }
 
-Gset Linear(const Part& part, int ci, GsetKind kind, std::string side, const Eigen::Matrix3d& R_CL,
-            double half_gap, BoxSet2 range) {
+// A gset of component `ci` with frame X_CL in the component's frame.
+Gset Make(const Part& part, int ci, GsetKind kind, std::string side, const RigidTransform& X_CL,
+          double half_gap, BoxSet2 range) {
   const Component& c = part.component(ci);
   Gset g;
   g.component = ci;
   g.component_name = c.name;
   g.kind = kind;
   g.side = std::move(side);
-  g.X_PL = c.X_PC * RigidTransform(R_CL, Eigen::Vector3d::Zero());
+  g.X_PL = c.X_PC * X_CL;
   g.half_gap = half_gap;
   g.range = std::move(range);
+  return g;
+}
+
+Gset Linear(const Part& part, int ci, GsetKind kind, std::string side, const Eigen::Matrix3d& R_CL,
+            double half_gap, BoxSet2 range) {
+  Gset g = Make(part, ci, kind, std::move(side), RigidTransform(R_CL, Eigen::Vector3d::Zero()),
+                half_gap, std::move(range));
   RemoveHoleFootprints(part, &g);
   return g;
 }
 
 Gset Polar(const Part& part, int ci, GsetKind kind, std::string side, const RigidTransform& X_CA,
            double half_gap, const Box2& range) {
-  const Component& c = part.component(ci);
-  Gset g;
-  g.component = ci;
-  g.component_name = c.name;
-  g.kind = kind;
-  g.side = std::move(side);
-  g.X_PL = c.X_PC * X_CA;
-  g.half_gap = half_gap;
-  g.range = BoxSet2(range);
-  return g;
+  return Make(part, ci, kind, std::move(side), X_CA, half_gap, BoxSet2(range));
 }
 
 void CuboidGsets(const Part& part, int ci, std::vector<Gset>* out) {

@@ -39,8 +39,10 @@ struct PathOptions {
 
 struct PathSegment {
   Eigen::Vector3d from_W, to_W;  // the hand's origin
-  double clearance = 0.0;        // in: the swept volume's distance to the nearest obstacle (to cap)
-  std::string nearest;           // that obstacle's object (empty beyond the cap)
+  // in: the largest growth of the world's solids (to the cap) the swept volume still misses - a
+  // lower bound of its distance to the nearest obstacle (grown solids close over holes' mouths).
+  double clearance = 0.0;
+  std::string nearest;  // that obstacle's object (empty beyond the cap)
 };
 
 struct PathResult {
