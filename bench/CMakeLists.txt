@@ -27,3 +27,7 @@ add_executable(run_bench run_bench.cc)
 target_link_libraries(run_bench PRIVATE lama_run_pipeline benchmark::benchmark)
 target_include_directories(run_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(run_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The grasp-set method against generate-and-test on Fig 4.20 (issue #6, thesis IV.1.1).
+add_executable(pickplace_bench pickplace_bench.cc)
+target_link_libraries(pickplace_bench PRIVATE lama_options lama_pickplace lama_model fmt::fmt)
+target_compile_definitions(pickplace_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

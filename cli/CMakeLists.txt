@@ -28,3 +28,6 @@ lama_library(lama_run_pipeline SOURCES run_pipeline.cc
 target_link_libraries(lama_run_pipeline PUBLIC lama_cli_lib)
 lama_library(lama_cli_run SOURCES cmd_run.cc DEPS lama_run_pipeline CLI11::CLI11)
 target_link_libraries(lama PRIVATE lama_cli_run)
+# lama grasps, lama path (issue #6): grasp sets and collision-free paths.
+target_sources(lama_cli_lib PRIVATE pickplace_io.cc cmd_grasps.cc cmd_path.cc)
+target_link_libraries(lama_cli_lib PUBLIC lama_pickplace)

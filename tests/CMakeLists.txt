@@ -103,3 +103,12 @@ lama_test(e2e_rod_on_pin_study_full_test LABEL slow
   SOURCES e2e/rod_on_pin_study_full_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_rod_on_pin_study_full_test lama)
+# Pick and place (issue #6): grasp sets, pruning, choice, paths; Fig 4.20 (IV.8).
+lama_test(pickplace_test LABEL pickplace
+  SOURCES pickplace/fig4_20_test.cc pickplace/path_test.cc pickplace/gset_test.cc
+  DEPS lama_pickplace lama_model)
+target_compile_definitions(pickplace_test PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+lama_test(pickplace_cli_test LABEL pickplace
+  SOURCES pickplace/cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(pickplace_cli_test lama)
