@@ -20,3 +20,9 @@ target_link_libraries(lama PRIVATE lama_cli_physics)
 # lama where (issue #5): constraint ranges for users writing scenes.
 target_sources(lama_cli_lib PRIVATE cmd_where.cc)
 target_link_libraries(lama_cli_lib PUBLIC lama_constraint_ranges)
+# lama compile (issue #7): the feedback planner.
+lama_library(lama_cli_compile SOURCES cmd_compile.cc
+  DEPS lama_feedback lama_llama lama_model fmt::fmt CLI11::CLI11)
+target_compile_definitions(lama_cli_compile PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(lama_cli_compile PUBLIC lama_cli_lib)
+target_link_libraries(lama PRIVATE lama_cli_compile)

@@ -14,5 +14,6 @@ void RegisterRender(CLI::App& app, Runner* run);
 void RegisterExec(CLI::App& app, Runner* run);
 void RegisterPhysicsCheck(CLI::App& app, Runner* run);
 void RegisterWhere(CLI::App& app, Runner* run);
+void RegisterCompile(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   RegisterExec(app, &run);
   RegisterPhysicsCheck(app, &run);
   RegisterWhere(app, &run);
+  RegisterCompile(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,107 @@
+// lama compile SCENARIO -o PROGRAM.llama [--predictions FILE] [--policy FILE] [--strategies DIR]
+// [--explain]: the feedback planner (thesis V.3): the scenario's assembly plan, through the
+// strategy library and a qualitative simulation under uncertainty, into one LLAMA program with
+// its predicted contacts (docs/predictions.md) and the error questions answered by the policy
+// (docs/policy.md).
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/output.h"
+#include "engine/common/error.h"
+#include "engine/model/loader.h"
+#include "llama_runtime/checker.h"
+#include "planner/feedback/compiler.h"
+
+namespace lama::cli {
+namespace {
+
+struct CompileOptions {
+  std::string scenario;
+  std::string output;
+  std::string predictions;
+  std::string policy;
+  std::string strategies;
+  bool explain = false;
+};
+
+// The strategy library: as given, else `strategies/` beside the scenario, else the source tree's.
+std::string FindStrategies(const CompileOptions& opt) {
+  if (!opt.strategies.empty()) return opt.strategies;
+  const std::filesystem::path beside =
+      std::filesystem::path(opt.scenario).parent_path() / "strategies";
+  if (std::filesystem::is_directory(beside)) return beside.string();
+  const std::string built = std::string(LAMA_DATA_DIR) + "/scenarios/strategies";
+  if (std::filesystem::is_directory(built)) return built;
+  throw InputError(SourceLocation{opt.scenario, 0, 0},
+                   "cannot find the strategy library; give it with --strategies DIR");
+}
+
+int RunCompile(const CompileOptions& opt) {
+  const Scenario scenario = LoadScenario(opt.scenario);
+  const lama::StrategyLibrary library =
+      lama::StrategyLibrary::LoadDirectory(FindStrategies(opt));
+  const feedback::ErrorPolicy policy =
+      opt.policy.empty() ? feedback::ErrorPolicy{} : feedback::LoadErrorPolicy(opt.policy);
+  const feedback::CompileResult result = feedback::Compile(scenario, library, policy, opt.scenario);
+  // The generated program must pass the checker before it is written (issue #4).
+  const llama::CheckResult check =
+      llama::ReadAndCheck(result.program, opt.output, scenario.robot,
+                          llama::ParameterTable::FromRobot(scenario.robot));
+  if (!check.ok()) {
+    for (const llama::Diagnostic& d : check.errors) std::cerr << d.ToString() << "\n";
+    throw InternalError("the generated program does not pass the LLAMA checker");
+  }
+  WriteFileAtomically(opt.output, result.program);
+  if (!opt.predictions.empty())
+    WriteFileAtomically(opt.predictions, result.predictions.dump(2) + "\n");
+  std::cout << fmt::format("compiled {} operation(s), {} motion(s) into {}\n",
+                           result.operations.size(), result.predictions["operations"].size() == 0
+                                                         ? 0
+                                                         : [&] {
+                                                             std::size_t n = 0;
+                                                             for (const auto& o :
+                                                                  result.predictions["operations"])
+                                                               n += o["motions"].size();
+                                                             return n;
+                                                           }(),
+                           opt.output);
+  std::cout << fmt::format("error questions (V.3.2), decided by {}:\n",
+                           policy.file.empty() ? "the built-in defaults" : policy.file);
+  for (const feedback::ErrorQuestion& q : result.questions) {
+    std::cout << fmt::format("  - {}\n    -> {}{} ({})\n", q.question, feedback::ToString(q.decision),
+                             q.action.empty() ? "" : ": " + q.action, q.rule);
+  }
+  if (opt.explain) {
+    std::cout << "why each number was chosen:\n";
+    for (const std::string& e : result.explain) std::cout << "  " << e << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterCompile(CLI::App& app, Runner* run) {
+  auto opt = std::make_shared<CompileOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compile",
+      "Compile a scenario's assembly plan into a LLAMA program with the feedback planner "
+      "(thesis V.3): strategies specialized by qualitative simulation under uncertainty, with "
+      "predicted contacts and error tests. Exit 0 compiled, 2 bad input, 3 a prerequisite fails "
+      "or a step is impossible.");
+  cmd->add_option("scenario", opt->scenario, "scenario file (YAML)")->required();
+  cmd->add_option("-o,--output", opt->output, "the LLAMA program to write")->required();
+  cmd->add_option("--predictions", opt->predictions,
+                  "write the predictions (JSON, docs/predictions.md)");
+  cmd->add_option("--policy", opt->policy, "error policy file (YAML, docs/policy.md)");
+  cmd->add_option("--strategies", opt->strategies,
+                  "strategy library folder (default: strategies/ beside the scenario)");
+  cmd->add_flag("--explain", opt->explain, "print why each number was chosen, per motion");
+  cmd->callback([opt, run] { *run = [opt] { return RunCompile(*opt); }; });
+}
+
+}  // namespace lama::cli

@@ -1,0 +1,284 @@
+#include "planner/feedback/compiler.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/common/error.h"
+#include "engine/common/units.h"
+
+namespace lama::feedback {
+namespace {
+
+std::string Num(double v) { return fmt::format("{:.4f}", std::abs(v) < 5e-5 ? 0.0 : v); }
+
+std::string_view AxisName(Axis a) { return a == Axis::kRZ ? "R" : ToString(a); }
+
+std::string_view Channel(Axis a) {
+  switch (a) {
+    case Axis::kX: return "XFORCE";
+    case Axis::kY: return "YFORCE";
+    case Axis::kZ: return "ZFORCE";
+    default: return "RFORCE";
+  }
+}
+
+// The threshold expression: a parameter, as a torque at the arm for rotations.
+std::string Threshold(const PlannedMotion& m) {
+  if (m.axis == Axis::kRZ)
+    return fmt::format("(* \"{}\" {} 0.0254)", m.guard_parameter, Num(m.torque_arm_in));
+  return fmt::format("\"{}\"", m.guard_parameter);
+}
+
+// (CH < thr) in the motion's direction: the hand's push along +axis reads positive.
+std::string GuardTest(const PlannedMotion& m, double direction, bool goal) {
+  const std::string thr = Threshold(m);
+  const std::string_view ch = Channel(m.axis);
+  if (goal) {
+    return direction >= 0 ? fmt::format("({} > {})", ch, thr)
+                          : fmt::format("({} < (- {}))", ch, thr);
+  }
+  return direction >= 0 ? fmt::format("({} < {})", ch, thr) : fmt::format("({} > (- {}))", ch, thr);
+}
+
+std::string ErrorForm(const std::string& what, Axis axis) {
+  return fmt::format("(ERROR \"{}: stopped at {}\" (GETMF '{}POS))", what, AxisName(axis),
+                     AxisName(axis));
+}
+
+nlohmann::json LocJson(const SourceLocation& loc) {
+  return {{"file", loc.file}, {"line", loc.line}, {"column", loc.col}};
+}
+
+nlohmann::json ContactJson(const PredictedContact& c) {
+  return {{"moving", c.moving.ToString()},
+          {"world", c.world.ToString()},
+          {"axis_range", {std::round(c.axis_range.lo * 1e5) / 1e5,
+                          std::round(c.axis_range.hi * 1e5) / 1e5}},
+          {"role", std::string(ToString(c.role))},
+          {"ambiguous", c.ambiguous},
+          {"unavoidable", c.unavoidable},
+          {"samples_touching", c.samples_touching},
+          {"samples", c.samples}};
+}
+
+}  // namespace
+
+std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) {
+  std::vector<std::string> lines;
+  lines.push_back(fmt::format(";; {}  (strategy step {})", m.label, m.strategy_loc.ToString()));
+  for (const std::string& why : m.explain) lines.push_back(";;   " + why);
+  for (const std::string& b : m.before) lines.push_back(b);
+  if (m.expected_termination.empty()) {  // a SETQ
+    *motion_line = *line + static_cast<int>(lines.size());
+    std::string out;
+    for (const std::string& l : lines) out += l + "\n";
+    *line += static_cast<int>(lines.size());
+    return out;
+  }
+  const double direction = m.absolute ? m.end - m.start : m.amount;
+  const std::string amount = !m.amount_expr.empty() ? m.amount_expr : Num(m.amount);
+  const std::string verb =
+      fmt::format("({} {} {} {}", m.absolute ? "MOVE" : "CHANGE", AxisName(m.axis),
+                  m.absolute ? "TO" : "BY", amount);
+  std::string force;
+  if (m.with) {
+    std::vector<std::string> tests = m.servos;
+    if (m.guard_parameter != "emergency-stop" && m.must_contact)
+      tests.push_back(GuardTest(m, direction, true));
+    force = tests.size() == 1 ? tests[0] : "(AND " + fmt::format("{}", fmt::join(tests, " ")) + ")";
+    force = " WITH " + force;
+  } else if (!m.amount_expr.empty()) {  // direction unknown at compile time: both ways
+    force = fmt::format(" WHILE (AND {} {})", GuardTest(m, 1, false), GuardTest(m, -1, false));
+  } else {
+    force = " WHILE " + GuardTest(m, direction, false);
+  }
+  *motion_line = *line + static_cast<int>(lines.size()) + 1;
+  lines.push_back(verb + force + ")");
+
+  // The COND (V.3.2): desired contacts, accidental contacts, the default error.
+  std::vector<std::string> branches;
+  const ErrorQuestion* missed = nullptr;
+  std::vector<const ErrorQuestion*> accidental;
+  for (const ErrorQuestion& q : m.questions) {
+    if (q.kind == "missed-contact") missed = &q;
+    else accidental.push_back(&q);
+  }
+  spatial::Interval desired;
+  for (const PredictedContact& c : m.contacts) {
+    if (c.role == ContactRole::kDesired) desired = desired.Hull(c.axis_range);
+  }
+  const std::string ax(AxisName(m.axis));
+  if (!desired.IsEmpty())
+    branches.push_back(fmt::format("((CONTACT? {} {} {}))", ax, Num(desired.lo), Num(desired.hi)));
+  std::size_t qi = 0;
+  bool generic_done = false;
+  for (const PredictedContact& c : m.contacts) {
+    if (c.role != ContactRole::kAccidental) continue;
+    const ErrorQuestion* q = qi < accidental.size() ? accidental[qi++] : nullptr;
+    if (q == nullptr) continue;
+    if (!desired.IsEmpty() && !c.axis_range.Intersect(desired).IsEmpty()) {
+      branches.push_back(fmt::format(";; {} at [{}, {}] overlaps the desired contact: ambiguous, "
+                                     "not testable by position (Fig 5.13)",
+                                     c.world.ToString(), Num(c.axis_range.lo),
+                                     Num(c.axis_range.hi)));
+      continue;
+    }
+    const std::string test =
+        fmt::format("(CONTACT? {} {} {})", ax, Num(c.axis_range.lo), Num(c.axis_range.hi));
+    if (q->decision == ErrorDecision::kIgnore) {
+      branches.push_back(fmt::format(";; {}: {} ignored ({})", test, c.world.ToString(), q->rule));
+    } else if (q->decision == ErrorDecision::kFatal) {
+      branches.push_back(fmt::format("({} {})", test,
+                                     ErrorForm(m.label + " touched " + c.world.ToString(), m.axis)));
+    } else {
+      branches.push_back(fmt::format("({} {})", test, q->action));
+    }
+  }
+  // Any other contact: for a motion that should touch nothing, the thesis's (COND ((CONTACT?)
+  // (ERROR))); for one that ends on a desired contact, a contact elsewhere.
+  for (; qi < accidental.size(); ++qi) {
+    const ErrorQuestion* q = accidental[qi];
+    if (generic_done) break;
+    generic_done = true;
+    if (q->decision == ErrorDecision::kIgnore) {
+      branches.push_back(fmt::format(";; ((CONTACT?) ...) ignored ({})", q->rule));
+    } else if (q->decision == ErrorDecision::kFatal) {
+      branches.push_back(
+          fmt::format("((CONTACT?) {})", ErrorForm(m.label + " touched something", m.axis)));
+    } else {
+      branches.push_back(fmt::format("((CONTACT?) {})", q->action));
+    }
+  }
+  if (!desired.IsEmpty() && m.must_contact) {
+    // A contact outside the predicted range: not the desired one.
+    branches.push_back(fmt::format(
+        "((CONTACT?) {})", ErrorForm(m.label + " touched outside the predicted range", m.axis)));
+  }
+  if (m.must_contact && missed != nullptr) {
+    if (missed->decision == ErrorDecision::kFatal) {
+      branches.push_back(fmt::format("(T {})", ErrorForm(m.label + ": no contact", m.axis)));
+    } else if (missed->decision == ErrorDecision::kCorrect) {
+      branches.push_back(fmt::format("(T {})", missed->action));
+    } else {
+      branches.push_back(fmt::format(";; (T (ERROR)) ignored ({})", missed->rule));
+    }
+  }
+  // Comments cannot end a COND's list on their own line before the closing parenthesis safely:
+  // emit them before the COND.
+  std::vector<std::string> code, notes;
+  for (const std::string& b : branches) (b.rfind(";;", 0) == 0 ? notes : code).push_back(b);
+  for (const std::string& n : notes) lines.push_back(n);
+  if (!code.empty()) {
+    std::string cond = "(COND " + code[0];
+    for (std::size_t i = 1; i < code.size(); ++i) cond += "\n      " + code[i];
+    cond += ")";
+    lines.push_back(cond);
+  }
+  for (const std::string& a : m.after) lines.push_back(a);
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  *line += static_cast<int>(std::count(out.begin(), out.end(), '\n'));
+  return out;
+}
+
+CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
+                      const ErrorPolicy& policy, const std::string& scenario_name) {
+  CompileResult result;
+  const std::vector<AssemblyStep>& steps = scenario.plan ? *scenario.plan : scenario.description;
+  std::string text = fmt::format(
+      ";;; Generated by `lama compile {}` (the feedback planner, thesis V.3): do not edit,\n"
+      ";;; regenerate. Each form names the plan step and the strategy step it comes from; the\n"
+      ";;; numbers are derived from the geometry, the uncertainty and the robot's parameter table.\n",
+      scenario_name);
+  int line = 3;
+  nlohmann::json ops = nlohmann::json::array();
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const AssemblyStep& step = steps[i];
+    if (step.op != "INSERT")
+      throw std::runtime_error(fmt::format(
+          "{}: plan step {} ({}) needs grasp sets and paths from the pick-and-place planner "
+          "(issue #6), which the feedback planner does not have yet; only INSERT steps compile",
+          step.loc.ToString(), i + 1, step.op));
+    OperationPlan op = PlanPegInHole(scenario, library, step, step.op, policy);
+    const InsertSetup& s = op.setup;
+    const Eigen::Vector3d o = s.X_WLocal.translation();
+    std::string block = fmt::format(
+        "\n;;; ---------------------------------------------------------------------------------\n"
+        ";;; Plan step {}: {}  ({})\n"
+        ";;; Strategy {}: the peg [{} {}] (radius {:.4g}), the hole [{} {}] (radius {:.4g}); the "
+        "hand holds {}.\n",
+        i + 1, step.form.ToString(), step.loc.ToString(), op.strategy, s.peg.part_name,
+        s.peg.component_name, s.peg.radius, s.hole.part_name, s.hole.component_name, s.hole.radius,
+        scenario.scene.part(s.held_part).name);
+    for (const std::string& p : op.prerequisites) block += ";;; Prerequisite " + p + ".\n";
+    block += fmt::format(";;; Uncertainty (V.2.1): {}.\n", s.uncertainty.explanation);
+    block += fmt::format(
+        ";;; REFERENCE (V.1.2, V.4): x along the fit towards [{}] (T's yaw {:.4g} deg), z T's z; "
+        "LOCAL-REF's\n;;; origin puts the hand's readings at the moving center minus the face "
+        "center of [{}].\n",
+        s.fixed().part_name, ToDegrees(s.yaw) + 0.0, s.fixed().part_name);
+    block += fmt::format("(SETQ LOCAL-REF (REF (INCH ({} {} {})) (DEGREE (0. 0. {:.4g})) TABLE))\n",
+                         Num(o.x()), Num(o.y()), Num(o.z()), ToDegrees(s.yaw) + 0.0);
+    line += static_cast<int>(std::count(block.begin(), block.end(), '\n'));
+    text += block;
+    nlohmann::json motions = nlohmann::json::array();
+    for (const PlannedMotion& m : op.motions) {
+      int motion_line = 0;
+      const std::string code = GenerateMotion(m, &line, &motion_line);
+      text += code;
+      for (const std::string& why : m.explain) result.explain.push_back(m.label + ": " + why);
+      for (const ErrorQuestion& q : m.questions) result.questions.push_back(q);
+      if (m.expected_termination.empty()) continue;  // SETQ
+      nlohmann::json mj;
+      mj["label"] = m.label;
+      mj["plan_step"] = {{"index", i + 1}, {"form", m.plan_step}, {"location", LocJson(m.plan_loc)}};
+      mj["strategy_step"] = LocJson(m.strategy_loc);
+      mj["program_line"] = motion_line;
+      mj["axis"] = std::string(AxisName(m.axis));
+      mj["command"] = m.absolute ? "MOVE" : "CHANGE";
+      mj["start"] = std::round(m.start * 1e5) / 1e5;
+      mj["end"] = m.amount_expr.empty() ? nlohmann::json(std::round(m.end * 1e5) / 1e5)
+                                        : nlohmann::json(m.amount_expr);
+      mj["guard"] = {{"kind", m.with ? "WITH" : "WHILE"}, {"parameter", m.guard_parameter}};
+      mj["expected_termination"] = m.expected_termination;
+      mj["must_contact"] = m.must_contact;
+      nlohmann::json cs = nlohmann::json::array();
+      for (const PredictedContact& c : m.contacts) cs.push_back(ContactJson(c));
+      mj["contacts"] = cs;
+      motions.push_back(mj);
+    }
+    nlohmann::json oj;
+    oj["plan_step"] = step.form.ToString();
+    oj["strategy"] = op.strategy;
+    oj["peg"] = s.peg.part_name + "/" + s.peg.component_name;
+    oj["hole"] = s.hole.part_name + "/" + s.hole.component_name;
+    oj["held"] = scenario.scene.part(s.held_part).name;
+    oj["radial_clearance"] = s.radial_clearance;
+    oj["uncertainty"] = {{"lateral", s.uncertainty.lateral},
+                         {"vertical", s.uncertainty.vertical},
+                         {"angle", s.uncertainty.angle}};
+    oj["motions"] = motions;
+    ops.push_back(oj);
+    result.operations.push_back(std::move(op));
+  }
+  nlohmann::json qs = nlohmann::json::array();
+  for (const ErrorQuestion& q : result.questions) {
+    qs.push_back({{"motion", q.motion},
+                  {"kind", q.kind},
+                  {"question", q.question},
+                  {"decision", std::string(ToString(q.decision))},
+                  {"action", q.action},
+                  {"rule", q.rule}});
+  }
+  result.predictions = {{"lama", "predictions"},
+                        {"scenario", scenario_name},
+                        {"operations", ops},
+                        {"questions", qs}};
+  result.program = text;
+  return result;
+}
+
+}  // namespace lama::feedback

@@ -1,0 +1,342 @@
+#include "planner/feedback/contact_sampling.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <tuple>
+
+#include "engine/common/error.h"
+
+namespace lama::feedback {
+namespace {
+
+using spatial::Interval;
+using spatial::SpatialObject;
+
+// The face of a primitive (in C) nearest to p_C: where a contact at p_C is.
+std::string NearestFeature(const Primitive& prim, const Eigen::Vector3d& p_C) {
+  if (prim.is_cylindrical()) {
+    const double d_end = 0.5 * prim.length - std::abs(p_C.z());
+    const double d_side = prim.radius - std::hypot(p_C.x(), p_C.y());
+    // A hole's material faces inwards: its wall is its SIDE, its ends are its ends.
+    if (d_end <= std::abs(d_side)) return p_C.z() >= 0 ? "TOP" : "BOTTOM";
+    return "SIDE";
+  }
+  const Eigen::Vector3d half = 0.5 * prim.size;
+  int best = 0;
+  double best_d = 1e300;
+  for (int k = 0; k < 3; ++k) {
+    const double d = half[k] - std::abs(p_C[k]);
+    if (d < best_d) best_d = d, best = k;
+  }
+  static const char* kPlus[] = {"FRONT", "LEFT", "TOP"};
+  static const char* kMinus[] = {"BACK", "RIGHT", "BOTTOM"};
+  return p_C[best] >= 0 ? kPlus[best] : kMinus[best];
+}
+
+// The feature of solid `s` of `object` (whose part frame is X_WP, when it is a part) at p_W.
+FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int s,
+                      const RigidTransform& X_WP, int part_index, const Eigen::Vector3d& p_W) {
+  const spatial::Solid& solid = object.solids[static_cast<std::size_t>(s)];
+  FeatureName f;
+  if (part_index >= 0 && solid.component >= 0) {
+    const Part& part = scene.part(part_index);
+    const Component& c = part.component(solid.component);
+    f.part = part.name;
+    f.component = c.name;
+    // A contact on the material around a hole of this component is on the hole's wall.
+    for (int h : solid.holes) {
+      const spatial::Hole& hole = object.holes[static_cast<std::size_t>(h)];
+      const Component& hc = part.component(hole.component);
+      const Eigen::Vector3d p_H = (X_WP * hc.X_PC).inverse() * p_W;
+      if (hc.primitive.is_cylindrical() && std::hypot(p_H.x(), p_H.y()) < hc.primitive.radius * 1.02 &&
+          std::abs(p_H.z()) < 0.5 * hc.primitive.length - 1e-3) {
+        f.component = hc.name;
+        f.feature = "SIDE";
+        return f;
+      }
+    }
+    f.feature = NearestFeature(c.primitive, (X_WP * c.X_PC).inverse() * p_W);
+    return f;
+  }
+  // The hand's boxes, the table, the jaws: the face of the solid's box (in W) nearest p_W.
+  const std::string& label = solid.label;
+  const std::size_t sp = label.find(' ');
+  f.part = sp == std::string::npos ? object.name : label.substr(0, sp);
+  f.component = sp == std::string::npos ? label : label.substr(sp + 1);
+  const spatial::Box3& b = solid.aabb_W;
+  Primitive box = Primitive::Cuboid(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), b.hi.z() - b.lo.z());
+  f.feature = NearestFeature(box, p_W - 0.5 * (b.lo + b.hi));
+  return f;
+}
+
+// A perturbation of the moving object within the uncertainty range: translated by t_W and turned
+// by `angle` about the vertical through p_W.
+RigidTransform Perturbation(const Eigen::Vector3d& p_W, const Eigen::Vector3d& t_W, double angle) {
+  return RigidTransform(p_W + t_W) * RigidTransform(RotationZ(angle), Eigen::Vector3d::Zero()) *
+         RigidTransform(Eigen::Vector3d(-p_W));
+}
+
+// One solid of `object` with its holes, as an object of its own.
+SpatialObject SingleSolid(const SpatialObject& object, int s) {
+  SpatialObject q;
+  q.name = object.name;
+  spatial::Solid solid = object.solids[static_cast<std::size_t>(s)];
+  std::vector<int> holes;
+  for (int h : solid.holes) {
+    holes.push_back(static_cast<int>(q.holes.size()));
+    q.holes.push_back(object.holes[static_cast<std::size_t>(h)]);
+  }
+  solid.holes = holes;
+  q.solids.push_back(std::move(solid));
+  return q;
+}
+
+bool PairTouches(const spatial::SpatialWorld& world, const SpatialObject& q, int world_object,
+                 spatial::IntersectionStats* stats) {
+  spatial::IntersectOptions opt;
+  opt.stop_at_first = true;
+  for (int o = 0; o < static_cast<int>(world.objects().size()); ++o) {
+    if (o != world_object) opt.ignore_objects.push_back(o);
+  }
+  const spatial::IntersectionReport r = spatial::Intersect(world, q, {}, opt);
+  *stats += r.stats;
+  return !r.empty();
+}
+
+// The first parameter in [lo, hi] at which `at(t)` touches, stepping by `step` and bisecting.
+std::optional<double> FirstTouch(const std::function<bool(double)>& at, double lo, double hi,
+                                 double step, double tol) {
+  double prev = lo;
+  if (at(lo)) return lo;
+  for (double t = lo + step;; t += step) {
+    const double tt = std::min(t, hi);
+    if (at(tt)) {
+      double a = prev, b = tt;
+      while (b - a > tol) {
+        const double m = 0.5 * (a + b);
+        (at(m) ? b : a) = m;
+      }
+      return b;
+    }
+    prev = tt;
+    if (tt >= hi) return std::nullopt;
+  }
+}
+
+struct Sample {
+  Eigen::Vector3d t_W = Eigen::Vector3d::Zero();
+  double angle = 0.0;
+};
+
+// The nominal pose and the extremes of the range across the motion.
+std::vector<Sample> Samples(const SimWorld& sim, const std::vector<int>& across_R, bool turn) {
+  const RelativeUncertainty& u = sim.sampling;
+  const Eigen::Matrix3d R = sim.setup.X_WR.rotation();
+  std::vector<Sample> out(1);
+  for (int k : across_R) {
+    const double e = k == 2 ? u.vertical : u.lateral;
+    if (e <= 0) continue;
+    for (double s : {-1.0, 1.0}) out.push_back({s * e * R.col(k), 0.0});
+  }
+  if (turn && u.angle > 0) {
+    for (double s : {-1.0, 1.0}) out.push_back({Eigen::Vector3d::Zero(), s * u.angle});
+  }
+  return out;
+}
+
+struct Accumulated {
+  PredictedContact contact;
+  int world_object = -1;
+  std::vector<double> firsts;  // axis positions of the first touch, one per touching sample
+};
+
+using Key = std::tuple<std::string, std::string, int>;  // moving feature, world feature, object
+
+void Finish(std::map<Key, Accumulated>* acc, int samples, double along,
+            std::vector<PredictedContact>* out) {
+  std::vector<Accumulated*> all;
+  for (auto& [key, a] : *acc) {
+    double lo = 1e300, hi = -1e300;
+    for (double v : a.firsts) lo = std::min(lo, v), hi = std::max(hi, v);
+    a.contact.axis_range = Interval(lo, hi).Dilated(along);
+    a.contact.samples = samples;
+    a.contact.samples_touching = static_cast<int>(a.firsts.size());
+    a.contact.unavoidable = a.contact.samples_touching == samples;
+    all.push_back(&a);
+  }
+  for (Accumulated* a : all) {
+    for (Accumulated* b : all) {
+      if (a->world_object != b->world_object &&
+          !a->contact.axis_range.Intersect(b->contact.axis_range).IsEmpty())
+        a->contact.ambiguous = true;
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Accumulated* a, const Accumulated* b) {
+    return a->contact.axis_range.lo < b->contact.axis_range.lo;
+  });
+  for (Accumulated* a : all) out->push_back(a->contact);
+}
+
+}  // namespace
+
+SimWorld BuildSimWorld(const Scenario& scenario, const InsertSetup& setup, int mating_sides) {
+  SimWorld sim;
+  sim.setup = setup;
+  sim.sampling = setup.uncertainty;
+  // The mating cylinders with more sides: their clearance is far below an octagon's error.
+  SceneModel scene = scenario.scene;
+  for (const CylinderFeature* f : {&setup.peg, &setup.hole}) {
+    Primitive& p = scene.parts[static_cast<std::size_t>(f->part)]
+                       .components[static_cast<std::size_t>(f->component)]
+                       .primitive;
+    p.sides = std::max(p.sides, mating_sides);
+  }
+  sim.scene = &scenario.scene;
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(scene);
+  sim.poses = poses;
+  spatial::WorldOptions wo;
+  wo.exclude_parts.push_back(setup.held_part);
+  sim.world = spatial::BuildSceneWorld(scene, poses, wo);
+  sim.X_WP_held0 = poses.X_WP[static_cast<std::size_t>(setup.held_part)];
+  const SpatialObject hand =
+      spatial::HandObject(scenario.robot.hand, poses.X_WH, scene.hand.opening);
+  sim.hand_solids = static_cast<int>(hand.solids.size());
+  sim.moving0 = spatial::MergeObjects(
+      "HAND+" + scene.part(setup.held_part).name, hand,
+      spatial::PartObject(scene.part(setup.held_part), sim.X_WP_held0, setup.held_part));
+  return sim;
+}
+
+MovingPose Translated(const SimWorld& sim, const MovingPose& pose, int axis_R, double distance) {
+  const Eigen::Vector3d d_W = sim.setup.X_WR.rotation().col(axis_R) * distance;
+  return {RigidTransform(d_W) * pose.X_offset};
+}
+
+MovingPose Turned(const SimWorld& sim, const MovingPose& pose, double angle) {
+  const Eigen::Vector3d p_W = pose.X_offset * sim.setup.X_WH.translation();
+  return {Perturbation(p_W, Eigen::Vector3d::Zero(), angle) * pose.X_offset};
+}
+
+bool Touches(const SimWorld& sim, const MovingPose& pose) {
+  spatial::IntersectOptions opt;
+  opt.stop_at_first = true;
+  return !spatial::Intersect(sim.world, sim.moving0.Moved(pose.X_offset), {}, opt).empty();
+}
+
+namespace {
+
+// Shared by translations and turns: `motion(t)` moves the object by the motion's parameter t (in
+// or rad, >= 0); `history(obj)` is the conservative stage-one history; `point_of` where a contact
+// of it is, in W.
+std::vector<PredictedContact> History(
+    const SimWorld& sim, const MovingPose& pose, const std::vector<Sample>& samples, double length,
+    double start, double sign, double along, double step,
+    const std::function<RigidTransform(double)>& motion,
+    const std::function<spatial::ContactHistory(const SpatialObject&)>& history,
+    const std::function<Eigen::Vector3d(const spatial::ContactHistory&,
+                                        const spatial::PotentialContact&)>& point_of,
+    spatial::IntersectionStats* stats) {
+  const Eigen::Vector3d p_center = pose.X_offset * sim.setup.moving().X_WC.translation();
+  std::map<Key, Accumulated> acc;
+  for (const Sample& smp : samples) {
+    const RigidTransform X = Perturbation(p_center, smp.t_W, smp.angle) * pose.X_offset;
+    const SpatialObject obj = sim.moving0.Moved(X);
+    const spatial::ContactHistory h = history(obj);
+    *stats += h.stats;
+    if (h.clear) continue;
+    std::map<Key, std::pair<double, PredictedContact>> firsts;  // this sample's first touches
+    for (const spatial::PotentialContact& c : h.contacts) {
+      if (c.travel.IsEmpty()) continue;
+      double t = c.travel.Hull().lo;
+      if (t > length) continue;
+      const spatial::Solid& ms = obj.solids[static_cast<std::size_t>(c.moving_solid)];
+      if (!ms.holes.empty()) {
+        const SpatialObject single = SingleSolid(obj, c.moving_solid);
+        auto touches = [&](double tt) {
+          return PairTouches(sim.world, single.Moved(motion(tt)), c.world.object, stats);
+        };
+        const std::optional<double> exact =
+            FirstTouch(touches, t, std::min(c.travel.Hull().hi, length), step, step / 64);
+        if (!exact) continue;  // the hole swallows it: no contact
+        t = *exact;
+      }
+      const Eigen::Vector3d p_W = point_of(h, c);
+      const bool held = c.moving_solid >= sim.hand_solids;
+      const RigidTransform X_now = motion(t) * X;
+      PredictedContact pc;
+      pc.moving = FeatureOf(*sim.scene, sim.moving0.Moved(X_now), c.moving_solid,
+                            X_now * sim.X_WP_held0, held ? sim.setup.held_part : -1, p_W);
+      const SpatialObject& wo = sim.world.object(c.world.object);
+      const RigidTransform X_WPw =
+          wo.part >= 0 ? sim.poses.X_WP[static_cast<std::size_t>(wo.part)] : RigidTransform();
+      pc.world = FeatureOf(*sim.scene, wo, c.world.solid, X_WPw, wo.part, p_W);
+      pc.role = ContactRole::kAccidental;
+      const Key key{pc.moving.ToString(), pc.world.ToString(), c.world.object};
+      auto it = firsts.find(key);
+      if (it == firsts.end() || t < it->second.first) firsts[key] = {t, pc};
+    }
+    for (auto& [key, f] : firsts) {
+      Accumulated& a = acc[key];
+      if (a.firsts.empty()) a.contact = f.second;
+      a.world_object = std::get<2>(key);
+      a.firsts.push_back(start + sign * f.first);
+    }
+  }
+  std::vector<PredictedContact> out;
+  Finish(&acc, static_cast<int>(samples.size()), along, &out);
+  return out;
+}
+
+}  // namespace
+
+std::vector<PredictedContact> TranslationHistory(const SimWorld& sim, const MovingPose& pose,
+                                                 int axis_R, double distance, double start,
+                                                 spatial::IntersectionStats* stats) {
+  const double sign = distance >= 0 ? 1.0 : -1.0;
+  const Eigen::Vector3d u_W = sim.setup.X_WR.rotation().col(axis_R) * sign;
+  const double len = std::abs(distance);
+  std::vector<int> across;
+  for (int k = 0; k < 3; ++k) {
+    if (k != axis_R) across.push_back(k);
+  }
+  const double along = axis_R == 2 ? sim.sampling.vertical : sim.sampling.lateral;
+  return History(
+      sim, pose, Samples(sim, across, true), len, start, sign, along, 0.001,
+      [&](double t) { return RigidTransform(Eigen::Vector3d(u_W * t)); },
+      [&](const SpatialObject& obj) {
+        return spatial::TranslationContacts(sim.world, obj, u_W * len, {}, 1e-5);
+      },
+      [](const spatial::ContactHistory& h, const spatial::PotentialContact& c) {
+        return Eigen::Vector3d(h.X_WP * c.box_P.Center());
+      },
+      stats);
+}
+
+std::vector<PredictedContact> RotationHistory(const SimWorld& sim, const MovingPose& pose,
+                                              double angle, double start,
+                                              spatial::IntersectionStats* stats) {
+  const double sign = angle >= 0 ? 1.0 : -1.0;
+  const Eigen::Vector3d p_axis_W = pose.X_offset * sim.setup.X_WH.translation();
+  const RigidTransform X_WA(p_axis_W);
+  return History(
+      sim, pose, Samples(sim, {0, 1, 2}, false), std::abs(angle), start, sign,
+      sim.sampling.angle, 0.002,
+      [&](double t) { return Perturbation(p_axis_W, Eigen::Vector3d::Zero(), sign * t); },
+      [&](const SpatialObject& obj) {
+        return spatial::RotationContacts(sim.world, obj, X_WA, angle, {}, 1e-3);
+      },
+      [&](const spatial::ContactHistory& h, const spatial::PotentialContact& c) {
+        if (c.sections_A.empty()) return Eigen::Vector3d(h.X_WP.translation());
+        const spatial::AnnulusSection& s = c.sections_A.front();
+        const double th = s.theta.start + 0.5 * s.theta.width;
+        const double r = s.r.Center();
+        return Eigen::Vector3d(h.X_WP *
+                               Eigen::Vector3d(r * std::cos(th), r * std::sin(th), s.z.Center()));
+      },
+      stats);
+}
+
+}  // namespace lama::feedback

@@ -1,0 +1,130 @@
+#include "planner/feedback/insert_setup.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "engine/common/error.h"
+#include "engine/common/units.h"
+
+namespace lama::feedback {
+namespace {
+
+// [PART] or [PART COMPONENT] naming a cylinder (want_hole false) or a cylinder-hole.
+CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePoses& poses,
+                                const sexpr::Node& ref, bool want_hole) {
+  const char* what = want_hole ? "a cylinder-hole" : "a cylinder";
+  if (!ref.IsList() || ref.size() < 1 || ref.size() > 2 || !ref[0].IsSymbol())
+    throw InputError(ref.loc, fmt::format("expected [PART] or [PART COMPONENT] naming {}, got {}",
+                                          what, ref.ToString()));
+  CylinderFeature f;
+  f.part = scene.FindPart(ref[0].text);
+  if (f.part < 0) throw InputError(ref[0].loc, "no part named " + ref[0].text + " in the scene");
+  const Part& part = scene.part(f.part);
+  if (!poses.placed[static_cast<std::size_t>(f.part)])
+    throw InputError(ref.loc, "part " + part.name + " is not placed in the scene");
+  const PrimitiveType type = want_hole ? PrimitiveType::kCylinderHole : PrimitiveType::kCylinder;
+  if (ref.size() == 2) {
+    if (!ref[1].IsSymbol()) throw InputError(ref[1].loc, "expected a component name");
+    f.component = part.FindComponent(ref[1].text);
+    if (f.component < 0)
+      throw InputError(ref[1].loc, "part " + part.name + " has no component " + ref[1].text);
+    if (part.component(f.component).primitive.type != type)
+      throw InputError(ref[1].loc,
+                       fmt::format("{} {} is not {}", part.name, ref[1].text, what));
+  } else {
+    for (std::size_t c = 0; c < part.components.size(); ++c) {
+      if (part.components[c].primitive.type == type) {
+        f.component = static_cast<int>(c);
+        break;
+      }
+    }
+    if (f.component < 0)
+      throw InputError(ref.loc, fmt::format("part {} has no component that is {}", part.name, what));
+  }
+  const Component& comp = part.component(f.component);
+  f.part_name = part.name;
+  f.component_name = comp.name;
+  f.radius = comp.primitive.radius;
+  f.length = comp.primitive.length;
+  f.X_WC = poses.X_WP[static_cast<std::size_t>(f.part)] * comp.X_PC;
+  return f;
+}
+
+double WrapAngle(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+
+}  // namespace
+
+InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
+                          const sexpr::Node& hole_ref) {
+  const SceneModel& scene = scenario.scene;
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(scene);
+  InsertSetup s;
+  s.peg = ResolveCylinder(scene, poses, peg_ref, false);
+  s.hole = ResolveCylinder(scene, poses, hole_ref, true);
+  const Placement* peg_pl = scene.PlacementOf(s.peg.part);
+  const Placement* hole_pl = scene.PlacementOf(s.hole.part);
+  const bool peg_held = peg_pl->frame == PlacementFrame::kHand;
+  const bool hole_held = hole_pl->frame == PlacementFrame::kHand;
+  if (peg_held == hole_held)
+    throw InputError(peg_ref.loc,
+                     fmt::format("the hand must hold exactly one of {} and {} at the start of the "
+                                 "operation (the scene places {} of them in HAND)",
+                                 s.peg.part_name, s.hole.part_name, peg_held ? "both" : "neither"));
+  s.hole_in_hand = hole_held;
+  s.held_part = hole_held ? s.hole.part : s.peg.part;
+  s.fixed_part = hole_held ? s.peg.part : s.hole.part;
+  s.X_WH = poses.X_WH;
+  s.radial_clearance = s.hole.radius - s.peg.radius;
+
+  const CylinderFeature& fixed = s.fixed();
+  const CylinderFeature& moving = s.moving();
+  const Eigen::Vector3d axis_fixed = fixed.X_WC.rotation().col(2);
+  const Eigen::Vector3d p_fixed = fixed.X_WC.translation();
+  const Eigen::Vector3d p_moving = moving.X_WC.translation();
+  // The fixed cylinder's end nearer the moving one is the mating face; R's x points into it.
+  const double side = axis_fixed.dot(p_moving - p_fixed) >= 0 ? 1.0 : -1.0;
+  s.p_W_face = p_fixed + side * 0.5 * fixed.length * axis_fixed;
+  s.approach_W = -side * axis_fixed;
+  if (std::abs(s.approach_W.z()) > 1e-6)
+    throw InputError(peg_ref.loc,
+                     "the fit's axis is not horizontal: the prototype's REFERENCE frames keep z "
+                     "along T's z (V.4)");
+  const double yaw = std::atan2(s.approach_W.y(), s.approach_W.x());
+  const double quarter = std::round(yaw / (kPi / 2));
+  if (std::abs(yaw - quarter * kPi / 2) > 1e-6)
+    throw InputError(peg_ref.loc,
+                     "the fit's axis is not along T's x or y: the prototype restricts REFERENCE "
+                     "frames to multiples of pi/2 (V.1.3)");
+  s.yaw = WrapAngle(quarter * kPi / 2);
+  s.X_WR = RigidTransform(RotationZ(s.yaw), s.p_W_face);
+  s.X_WLocal = RigidTransform(RotationZ(s.yaw), s.p_W_face + (s.X_WH.translation() - p_moving));
+  s.p_R_start = s.X_WR.inverse() * p_moving;
+  s.r_start = WrapAngle(scene.hand.angle - s.yaw);
+  const Eigen::Vector3d axis_moving = moving.X_WC.rotation().col(2);
+  s.moving_end = axis_moving.dot(s.p_W_face - p_moving) >= 0 ? 1 : -1;
+
+  // V.2.1: the held object's uncertainty relative to the fixed one, the sum of the sources.
+  const RobotModel& robot = scenario.robot;
+  const PlacementUncertainty& u_peg = peg_pl->uncertainty;
+  const PlacementUncertainty& u_hole = hole_pl->uncertainty;
+  const double axis_xy = std::max(robot.axis(Axis::kX).accuracy, robot.axis(Axis::kY).accuracy);
+  RelativeUncertainty& u = s.uncertainty;
+  u.lateral = u_peg.position_radius + u_hole.position_radius + axis_xy;
+  u.vertical = u_peg.z + u_hole.z + robot.axis(Axis::kZ).accuracy;
+  u.angle = u_peg.angle + u_hole.angle + robot.axis(Axis::kRZ).accuracy;
+  u.explanation = fmt::format(
+      "lateral {:.4g} in = {} placement {:.4g} + {} placement {:.4g} + axis accuracy {:.4g}; "
+      "vertical {:.4g} in = {:.4g} + {:.4g} + z accuracy {:.4g}; angle {:.4g} deg = {:.4g} + "
+      "{:.4g} + rz accuracy {:.4g}",
+      u.lateral, s.peg.part_name, u_peg.position_radius, s.hole.part_name, u_hole.position_radius,
+      axis_xy, u.vertical, u_peg.z, u_hole.z, robot.axis(Axis::kZ).accuracy, ToDegrees(u.angle),
+      ToDegrees(u_peg.angle), ToDegrees(u_hole.angle), ToDegrees(robot.axis(Axis::kRZ).accuracy));
+  return s;
+}
+
+}  // namespace lama::feedback

@@ -1,0 +1,604 @@
+#include "planner/feedback/peg_in_hole_planner.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "engine/common/error.h"
+#include "engine/common/text.h"
+#include "engine/common/units.h"
+#include "planner/feedback/contact_sampling.h"
+
+namespace lama::feedback {
+namespace {
+
+using spatial::Interval;
+
+// A constant amount written in a strategy: a number or (RADIAN x) (DEGREE x) (INCH x) (MM x).
+double EvalAmount(const sexpr::Node& n) {
+  if (n.IsNumber()) return n.number;
+  if (n.IsList() && n.size() == 2 && n[0].IsSymbol() && n[1].IsNumber()) {
+    const std::string& h = n[0].text;
+    if (h == "RADIAN" || h == "RADIANS" || h == "INCH" || h == "INCHES") return n[1].number;
+    if (h == "DEGREE" || h == "DEGREES") return Degrees(n[1].number);
+    if (h == "MM") return n[1].number / 25.4;
+  }
+  throw InputError(n.loc, "the feedback planner needs a constant amount here, got " + n.ToString());
+}
+
+std::string Num(double v) { return fmt::format("{:.4f}", std::abs(v) < 5e-5 ? 0.0 : v); }
+
+// The constraint heads of a SUCH-THAT, AND flattened.
+void Heads(const sexpr::Node& c, std::vector<const sexpr::Node*>* out) {
+  if (c.IsList() && c.Head() == "AND") {
+    for (std::size_t i = 1; i < c.size(); ++i) Heads(c[i], out);
+  } else {
+    out->push_back(&c);
+  }
+}
+
+const sexpr::Node* FindConstraint(const StrategyStep& step, std::string_view head) {
+  if (!step.such_that) return nullptr;
+  std::vector<const sexpr::Node*> all;
+  Heads(*step.such_that, &all);
+  for (const sexpr::Node* c : all) {
+    if (c->IsList() && c->Head() == head) return c;
+  }
+  return nullptr;
+}
+
+// The argument (PEG or HOLE) a feature expression (ARG FEATURE) or ARG names.
+std::string ArgOf(const sexpr::Node& n) {
+  if (n.IsSymbol()) return n.text;
+  if (n.IsList() && n.size() >= 1 && n[0].IsSymbol()) return n[0].text;
+  return "";
+}
+
+struct Relation {
+  int axis = -1;   // R axis
+  double side = 0;  // the moving center must end on this side (+1 / -1) of the fixed one's
+};
+
+// LEFT-OF / RIGHT-OF / ABOVE / BELOW between the two centers, as a side for the moving object.
+std::optional<Relation> CenterRelation(const StrategyStep& step, bool hole_moves) {
+  static const std::pair<const char*, std::pair<int, double>> kRel[] = {
+      {"LEFT-OF", {1, 1.0}}, {"RIGHT-OF", {1, -1.0}}, {"ABOVE", {2, 1.0}}, {"BELOW", {2, -1.0}}};
+  for (const auto& [name, ax] : kRel) {
+    const sexpr::Node* c = FindConstraint(step, name);
+    if (c == nullptr || c->size() != 3) continue;
+    const std::string first = ArgOf((*c)[1]);
+    const bool first_moves = (first == "HOLE") == hole_moves;
+    return Relation{ax.first, first_moves ? ax.second : -ax.second};
+  }
+  return std::nullopt;
+}
+
+Axis AxisOfR(int k) { return k == 0 ? Axis::kX : k == 1 ? Axis::kY : Axis::kZ; }
+
+class Planner {
+ public:
+  Planner(const Scenario& scenario, const StrategyLibrary& library, const AssemblyStep& step,
+          const ErrorPolicy& policy, OperationPlan* out)
+      : scenario_(scenario), library_(library), step_(step), policy_(policy), out_(out) {}
+
+  void Run(const std::string& strategy) {
+    const sexpr::Node* obj1 = step_.Arg("OBJ1");
+    const sexpr::Node* obj2 = step_.Arg("OBJ2");
+    if (obj1 == nullptr || obj2 == nullptr)
+      throw InputError(step_.loc, step_.op + " needs OBJ1: (the peg) and OBJ2: (the hole)");
+    out_->plan_step = step_.form.ToString();
+    out_->plan_loc = step_.loc;
+    out_->strategy = strategy;
+    setup_ = ResolveInsert(scenario_, *obj1, *obj2);
+    out_->setup = setup_;
+    const std::vector<ExpandedStep> steps = library_.Expand(strategy, {*obj1, *obj2});
+    CheckPrerequisites(steps);
+    sim_ = BuildSimWorld(scenario_, setup_);
+    pos_ = setup_.p_R_start;
+    r_ = setup_.r_start;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      const ExpandedStep* next = i + 1 < steps.size() ? &steps[i + 1] : nullptr;
+      PlanStep(steps[i], next);
+    }
+  }
+
+ private:
+  const CylinderFeature& Moving() const { return setup_.moving(); }
+  const CylinderFeature& Fixed() const { return setup_.fixed(); }
+  double Lateral() const { return setup_.uncertainty.lateral; }
+  double Along(int k) const { return k == 2 ? setup_.uncertainty.vertical : Lateral(); }
+
+  // The moving feature's center and its mating mouth, in R, at the current pose.
+  Eigen::Vector3d CenterR() const {
+    return setup_.X_WR.inverse() * (pose_.X_offset * Moving().X_WC.translation());
+  }
+  Eigen::Vector3d MouthR() const {
+    const Eigen::Vector3d axis_W =
+        pose_.X_offset.rotation() * Moving().X_WC.rotation().col(2) * setup_.moving_end;
+    return CenterR() + setup_.X_WR.rotation().transpose() * axis_W * (0.5 * Moving().length);
+  }
+
+  void CheckPrerequisites(const std::vector<ExpandedStep>& steps) {
+    const double c = setup_.radial_clearance;
+    const std::string fits = fmt::format("(FITS-IN [{}] [{} {}])", setup_.peg.part_name,
+                                         setup_.hole.part_name, setup_.hole.component_name);
+    if (c <= 0)
+      throw InfeasibleError(fmt::format(
+          "{}: prerequisite {} fails: the peg's radius {:.4g} in is not smaller than the hole's "
+          "{:.4g} in (radial clearance {:.4g} in)",
+          step_.loc.ToString(), fits, setup_.peg.radius, setup_.hole.radius, c));
+    out_->prerequisites.push_back(fmt::format("{} holds: radial clearance {:.4g} in = {:.4g} - {:.4g}",
+                                              fits, c, setup_.hole.radius, setup_.peg.radius));
+    std::vector<const Strategy*> seen;
+    for (const ExpandedStep& e : steps) {
+      for (const std::string& name : e.path) {
+        const Strategy* s = library_.Find(name);
+        if (s == nullptr || std::find(seen.begin(), seen.end(), s) != seen.end()) continue;
+        seen.push_back(s);
+        for (const sexpr::Node& p : s->prereqs) CheckPrereq(*s, p, c);
+      }
+    }
+  }
+
+  void CheckPrereq(const Strategy& s, const sexpr::Node& p, double clearance) {
+    if (p.IsList() && p.size() == 3 && p[0].IsSymbol("CLEARANCE") && p[1].IsSymbol() &&
+        p[2].IsNumber()) {
+      const std::string& op = p[1].text;
+      const double v = p[2].number;
+      const bool ok = op == "<" ? clearance < v : op == ">" ? clearance > v : false;
+      if (op != "<" && op != ">")
+        throw InputError(p[1].loc, "CLEARANCE prerequisites compare with < or >");
+      if (!ok)
+        throw InfeasibleError(fmt::format(
+            "{}: prerequisite {} of {} fails: the radial clearance of [{}] in [{} {}] is {:.4g} in",
+            p.loc.ToString(), p.ToString(), s.name, setup_.peg.part_name, setup_.hole.part_name,
+            setup_.hole.component_name, clearance));
+      out_->prerequisites.push_back(fmt::format("{} of {} holds: clearance {:.4g} in",
+                                                p.ToString(), s.name, clearance));
+      return;
+    }
+    throw InputError(p.loc, "the feedback planner cannot test the prerequisite " + p.ToString());
+  }
+
+  PlannedMotion NewMotion(const ExpandedStep& e, Axis axis) {
+    PlannedMotion m;
+    m.label = e.Label();
+    m.plan_step = out_->plan_step;
+    m.plan_loc = step_.loc;
+    m.strategy_loc = e.step->loc;
+    m.axis = axis;
+    m.start = axis == Axis::kRZ ? r_ : pos_[axis == Axis::kX ? 0 : axis == Axis::kY ? 1 : 2];
+    return m;
+  }
+
+  // Questions for the contacts and the guard (V.3.2): detect-contact where anything may touch.
+  void Classify(PlannedMotion* m, bool any_contact_expected) {
+    m->guard_parameter = any_contact_expected ? "detect-contact" : "emergency-stop";
+    for (const PredictedContact& c : m->contacts) {
+      if (c.role != ContactRole::kAccidental) continue;
+      ErrorQuestion q;
+      q.motion = m->label;
+      q.kind = "accidental-contact";
+      q.question = fmt::format(
+          "{} may touch {} with {} at {} in [{}, {}]{}{}: ignore it, treat it as fatal, or correct "
+          "it?",
+          m->label, c.world.ToString(), c.moving.ToString(), ToString(m->axis), Num(c.axis_range.lo),
+          Num(c.axis_range.hi), c.unavoidable ? " (from every pose of the range)" : "",
+          c.ambiguous ? " (ambiguous: it overlaps a contact with another object)" : "");
+      policy_.Decide(&q, c.world.part);
+      m->questions.push_back(q);
+    }
+    if (m->contacts.empty() || !any_contact_expected) {
+      ErrorQuestion q;
+      q.motion = m->label;
+      q.kind = "accidental-contact";
+      q.question = fmt::format("{} should touch nothing; if it stops on a contact: ignore, fatal, or "
+                               "correct?", m->label);
+      policy_.Decide(&q, "");
+      m->questions.push_back(q);
+    }
+    if (m->must_contact) {
+      ErrorQuestion q;
+      q.motion = m->label;
+      q.kind = "missed-contact";
+      q.question = fmt::format("{} may end without its desired contact: ignore, fatal, or correct?",
+                               m->label);
+      policy_.Decide(&q, "");
+      m->questions.push_back(q);
+    }
+  }
+
+  double TorqueArm() const {
+    // The guard torque acts at the moving part's farthest point from the hand's axis near the fit:
+    // the component the hole is cut in (or the peg itself).
+    const Part& part = scenario_.scene.part(setup_.held_part);
+    const Component& c = part.component(Moving().component);
+    const Component& host = c.parent >= 0 ? part.component(c.parent) : c;
+    const Primitive& p = host.primitive;
+    const double r = p.is_cylindrical() ? p.radius : 0.5 * p.size.head<2>().norm();
+    const double half = p.is_cylindrical() ? 0.5 * p.length : 0.5 * p.size.z();
+    return std::hypot(r, half);
+  }
+
+  void PlanStep(const ExpandedStep& e, const ExpandedStep* next) {
+    const StrategyStep& s = *e.step;
+    const std::string& strategy = e.strategy->name;
+    if (s.kind == StrategyStep::Kind::kSetq) {
+      PlannedMotion m = NewMotion(e, Axis::kZ);
+      m.label = e.Label();
+      m.before.push_back(fmt::format("(SETQ {} {})", s.variable, s.value->ToString()));
+      m.expected_termination = "";
+      m.explain.push_back(fmt::format("{}: remember the reading for later steps", s.variable));
+      out_->motions.push_back(std::move(m));
+      return;
+    }
+    if (s.kind != StrategyStep::Kind::kMotion || s.motions.size() != 1)
+      throw InputError(s.loc, "the feedback planner instantiates single-axis motions only (V.3)");
+    const MotionSpec& spec = s.motions[0];
+    if (spec.axis == Axis::kRZ && spec.amount && spec.guard != ForceGuard::kWith)
+      return PlanRotate(e, spec);
+    if (auto rel = CenterRelation(s, setup_.hole_in_hand);
+        rel && !FindConstraint(s, "CONTACT") && !spec.amount)
+      return PlanShift(e, spec, *rel, next);
+    if (spec.axis == Axis::kX && FindConstraint(s, "CONTACT") && !spec.amount)
+      return PlanLanding(e);
+    if (spec.axis == Axis::kZ && FindConstraint(s, "CONTACT")) {
+      if (auto rel = CenterRelation(s, setup_.hole_in_hand)) return PlanEdge(e, *rel);
+    }
+    if (spec.axis == Axis::kZ && FindConstraint(s, "BETWEEN")) return PlanCenter(e, s);
+    if (spec.axis == Axis::kY && FindConstraint(s, "CONTACT")) return PlanSideContact(e);
+    if (spec.axis == Axis::kRZ && spec.guard == ForceGuard::kWith) return PlanTurnBack(e, spec);
+    if (spec.axis == Axis::kX && FindConstraint(s, "FITS-IN")) return PlanPush(e, spec);
+    throw InputError(s.loc, fmt::format("the feedback planner does not know how to simulate {}'s "
+                                        "step {} (axis {}, SUCH-THAT {})",
+                                        strategy, s.name, ToString(spec.axis),
+                                        s.such_that ? s.such_that->ToString() : "none"));
+  }
+
+  void PlanRotate(const ExpandedStep& e, const MotionSpec& spec) {
+    const double angle = EvalAmount(*spec.amount);
+    PlannedMotion m = NewMotion(e, Axis::kRZ);
+    m.amount = angle;
+    m.end = r_ + angle;
+    m.contacts = RotationHistory(sim_, pose_, angle, r_, &out_->stats);
+    m.torque_arm_in = TorqueArm();
+    m.expected_termination = "POSITION";
+    Classify(&m, !m.contacts.empty());
+    const double max_entry = std::acos(std::min(1.0, Fixed().radius / Moving().radius));
+    m.explain.push_back(fmt::format(
+        "turn {} rad as the strategy says (ALMOST ALIGNED- within it); the steepest tilt at which "
+        "the peg can still enter the hole is acos({:.4g}/{:.4g}) = {:.4g} rad",
+        Num(angle), std::min(Fixed().radius, Moving().radius), Moving().radius, max_entry));
+    m.explain.push_back(
+        m.contacts.empty()
+            ? fmt::format("contact history: nothing can be touched over the turn from any pose of "
+                          "the range ({}), so the guard is \"emergency-stop\" (V.3.2), as a torque "
+                          "at {:.4g} in from the axis",
+                          setup_.uncertainty.explanation, m.torque_arm_in)
+            : fmt::format("contact history: {} possible contact(s), so the guard is "
+                          "\"detect-contact\" (V.3.2), as a torque at {:.4g} in from the axis",
+                          m.contacts.size(), m.torque_arm_in));
+    pose_ = Turned(sim_, pose_, angle);
+    r_ += angle;
+    out_->motions.push_back(std::move(m));
+  }
+
+  void PlanShift(const ExpandedStep& e, const MotionSpec& spec, const Relation& rel,
+                 const ExpandedStep* next) {
+    const int k = rel.axis;
+    if (AxisOfR(k) != spec.axis)
+      throw InputError(spec.loc, "the step's relation is along another axis than its motion");
+    const double E = Along(k);
+    const Eigen::Vector3d c = CenterR(), mouth = MouthR();
+    // (1) the relation: the moving center ends on rel.side of the fixed one's (at 0), by E.
+    Interval legal = rel.side < 0 ? Interval(-1e3, -E - c[k]) : Interval(E - c[k], 1e3);
+    std::string why2 = "no later CONTACT";
+    // (2) the next step's CONTACT: the mouth must overlap the fixed face across axis k (V.4 (2)).
+    if (next != nullptr && FindConstraint(*next->step, "CONTACT")) {
+      const double tilt = std::abs(r_ - setup_.r_start);
+      const double w = Fixed().radius + Moving().radius * std::cos(tilt);
+      legal = legal.Intersect(Interval(-w - mouth[k] + E, w - mouth[k] - E));
+      why2 = fmt::format("{}'s CONTACT needs the mouth (now at {}) within {:.4f} = {:.4g} + {:.4g} "
+                         "cos({:.4g}) of the face's center, less {:.4g}",
+                         next->step->name, Num(mouth[k]), w, Fixed().radius, Moving().radius, tilt,
+                         E);
+    }
+    if (legal.IsEmpty())
+      throw InfeasibleError(fmt::format(
+          "{}: {} has no legal displacement: {} and {} do not overlap under an uncertainty of "
+          "{:.4g} in",
+          e.step->loc.ToString(), e.Label(), e.step->such_that->ToString(), why2, E));
+    const double d = legal.Center();
+    PlannedMotion m = NewMotion(e, spec.axis);
+    m.amount = d;
+    m.end = m.start + d;
+    m.contacts = TranslationHistory(sim_, pose_, k, d, m.start, &out_->stats);
+    m.expected_termination = "POSITION";
+    Classify(&m, !m.contacts.empty());
+    m.explain.push_back(fmt::format(
+        "legal displacements [{}, {}]: {} puts the moving center on the {} side of 0 by {:.4g}; {}; "
+        "the midpoint {} is chosen (V.4), putting the center at {}",
+        Num(legal.lo), Num(legal.hi), e.step->such_that->ToString(), rel.side < 0 ? "-" : "+",
+        E, why2, Num(d), Num(c[k] + d)));
+    m.explain.push_back(m.contacts.empty()
+                            ? "contact history: nothing can be touched, guard \"emergency-stop\""
+                            : fmt::format("contact history: {} possible contact(s), guard "
+                                          "\"detect-contact\"",
+                                          m.contacts.size()));
+    pose_ = Translated(sim_, pose_, k, d);
+    pos_[k] += d;
+    out_->motions.push_back(std::move(m));
+  }
+
+  // Splits contacts into desired (with the fixed part) and accidental; returns the hull of the
+  // desired ranges.
+  Interval MarkDesired(std::vector<PredictedContact>* contacts) const {
+    Interval hull;
+    for (PredictedContact& c : *contacts) {
+      if (c.world.part == Fixed().part_name) {
+        c.role = ContactRole::kDesired;
+        hull = hull.Hull(c.axis_range);
+      }
+    }
+    return hull;
+  }
+
+  // A motion along R's axis k that must end on a contact with the fixed part: its distance goes
+  // past the last possible desired contact (V.3.2, V.4).
+  PlannedMotion GuardedToContact(const ExpandedStep& e, int k, double sign, double search,
+                                 Interval* desired) {
+    PlannedMotion m = NewMotion(e, AxisOfR(k));
+    std::vector<PredictedContact> all =
+        TranslationHistory(sim_, pose_, k, sign * search, m.start, &out_->stats);
+    *desired = MarkDesired(&all);
+    if (desired->IsEmpty())
+      throw InfeasibleError(fmt::format("{}: {} never meets [{}] within {:.4g} in",
+                                        e.step->loc.ToString(), e.Label(), Fixed().part_name,
+                                        search));
+    const double end = sign > 0 ? desired->hi : desired->lo;
+    for (PredictedContact& c : all) {
+      const bool reachable = sign > 0 ? c.axis_range.lo <= end : c.axis_range.hi >= end;
+      if (reachable) m.contacts.push_back(c);
+    }
+    m.amount = end - m.start;
+    m.end = end;
+    m.must_contact = true;
+    m.expected_termination = "FORCE";
+    Classify(&m, true);
+    return m;
+  }
+
+  void PlanLanding(const ExpandedStep& e) {
+    const double search = std::abs(CenterR().x()) + Moving().length;
+    Interval desired;
+    PlannedMotion m = GuardedToContact(e, 0, 1.0, search, &desired);
+    bool ambiguous = false;
+    for (const PredictedContact& c : m.contacts) ambiguous |= c.ambiguous;
+    m.explain.push_back(fmt::format(
+        "contact history along x from {} over {:.4g} in: the desired contact with [{}] may begin "
+        "anywhere in [{}, {}] (over {} poses of the range, widened by {:.4g} along the motion)",
+        Num(m.start), search, Fixed().part_name, Num(desired.lo), Num(desired.hi),
+        m.contacts.empty() ? 0 : m.contacts.front().samples, Lateral()));
+    m.explain.push_back(fmt::format(
+        "distance {} goes past the last possible contact with [{}] (V.4, Fig 5.13){}", Num(m.amount),
+        Fixed().part_name,
+        ambiguous ? "; the contacts are ambiguous, so the test only makes sure one happened"
+                  : ""));
+    pose_ = Translated(sim_, pose_, 0, desired.Center() - pos_.x());
+    pos_.x() = desired.Center();
+    landed_x_ = pos_.x();
+    out_->motions.push_back(std::move(m));
+  }
+
+  void PlanEdge(const ExpandedStep& e, const Relation& rel) {
+    PlannedMotion m0 = NewMotion(e, Axis::kZ);
+    const double resolution = scenario_.robot.axis(Axis::kX).resolution;
+    if (!backed_off_) {
+      // The landing leaves the rim pressed on the face; two resolution steps back free it, so the
+      // scans start clear (and come back with the landing force afterwards).
+      backoff_ = 2 * resolution;
+      pose_ = Translated(sim_, pose_, 0, -backoff_);
+      pos_.x() -= backoff_;
+      backed_off_ = true;
+      z0_ = pos_.z();
+    }
+    const double search = Moving().radius + setup_.uncertainty.vertical;
+    Interval desired;
+    PlannedMotion m = GuardedToContact(e, 2, rel.side, search, &desired);
+    m.with = false;
+    if (e.step->name == "EDGE+" || edges_ == 0) {
+      m.before.push_back(fmt::format("(CHANGE X BY {})", Num(-backoff_)));
+      m.before.push_back("(SETQ Z0 (GETMF ZPOS))");
+    } else {
+      m.before.push_back("(MOVE Z TO Z0)");
+    }
+    ++edges_;
+    m.explain.push_back(fmt::format(
+        "back off {:.4g} in (two resolution steps) so the rim is free; scan z {} by up to the "
+        "hole's radius {:.4g} + {:.4g}: the desired contact with [{}]'s side may begin in [{}, {}]",
+        backoff_, rel.side > 0 ? "up" : "down", Moving().radius, setup_.uncertainty.vertical,
+        Fixed().part_name, Num(desired.lo), Num(desired.hi)));
+    (void)m0;
+    out_->motions.push_back(std::move(m));
+  }
+
+  void PlanCenter(const ExpandedStep& e, const StrategyStep& s) {
+    const sexpr::Node* between = FindConstraint(s, "BETWEEN");
+    if (between->size() != 4)
+      throw InputError(between->loc, "BETWEEN takes a feature and two positions");
+    PlannedMotion m = NewMotion(e, Axis::kZ);
+    m.absolute = true;
+    m.amount_expr = fmt::format("(//$ (+$ {} {}) 2.0)", (*between)[2].ToString(),
+                                (*between)[3].ToString());
+    m.amount = z0_;
+    m.end = z0_;
+    m.guard_parameter = "emergency-stop";
+    m.expected_termination = "POSITION";
+    m.explain.push_back(
+        "the two edges are symmetric about the center of the fit, so their mid-point is its "
+        "center whatever height the landing happened at; the hole is clear of the face (backed "
+        "off), so nothing is touched: \"emergency-stop\" both ways");
+    Classify(&m, false);
+    out_->motions.push_back(std::move(m));
+  }
+
+  void PlanSideContact(const ExpandedStep& e) {
+    const double c = CenterR().y();
+    const double sign = c < 0 ? 1.0 : -1.0;
+    const double search = std::abs(c) + Lateral();
+    Interval desired;
+    PlannedMotion m = GuardedToContact(e, 1, sign, search, &desired);
+    m.with = true;
+    m.guard_parameter = "contact-force";
+    m.servos.push_back("(XFORCE = \"landing-force\")");
+    m.before.push_back(fmt::format("(CHANGE X BY {} WITH (XFORCE = \"landing-force\"))",
+                                   Num(backoff_ + Lateral())));
+    side_sign_ = sign;
+    m.explain.push_back(fmt::format(
+        "back onto the face with the landing force, which stays on (Fig 5.2's FX=); move y {} "
+        "towards the axis of the fit by up to {:.4g} in: the hole's far wall meets [{}]'s side in "
+        "[{}, {}]",
+        sign > 0 ? "+" : "-", search, Fixed().part_name, Num(desired.lo), Num(desired.hi)));
+    pos_.x() += backoff_;
+    pose_ = Translated(sim_, pose_, 0, backoff_);
+    out_->motions.push_back(std::move(m));
+  }
+
+  void PlanTurnBack(const ExpandedStep& e, const MotionSpec& spec) {
+    PlannedMotion m = NewMotion(e, Axis::kRZ);
+    m.amount = setup_.r_start - r_;
+    m.end = setup_.r_start;
+    m.with = true;
+    if (spec.force) {
+      std::vector<const sexpr::Node*> tests;
+      Heads(*spec.force, &tests);
+      for (const sexpr::Node* t : tests) {
+        std::string text = t->ToString();
+        if (t->size() == 3 && (*t)[0].IsSymbol("YFORCE") && (*t)[2].IsString() && side_sign_ < 0)
+          text = fmt::format("(YFORCE = (- \"{}\"))", ToLower((*t)[2].text));
+        else if (t->size() == 3 && (*t)[2].IsString())
+          text = fmt::format("({} = \"{}\")", (*t)[0].text, ToLower((*t)[2].text));
+        m.servos.push_back(text);
+      }
+    }
+    m.servos.push_back("(XFORCE = \"landing-force\")");
+    m.expected_termination = "POSITION";
+    m.explain.push_back(fmt::format(
+        "turn back by {} rad to the starting angle with the strategy's servos and the landing "
+        "force kept (Fig 5.2's MATE-H): the hole swings onto the peg; stopping on a contact means "
+        "it jammed",
+        Num(m.amount)));
+    Classify(&m, false);
+    r_ = setup_.r_start;
+    // Mated: the moving center on the fit's axis, aligned, at the landing depth.
+    pose_ = MovingPose{};
+    pose_ = Translated(sim_, pose_, 0, pos_.x() - setup_.p_R_start.x());
+    pos_ = Eigen::Vector3d(pos_.x(), 0, 0);
+    pos_.y() = setup_.p_R_start.y();
+    pos_.z() = setup_.p_R_start.z();
+    // On the peg: across the fit only the clearance is left, in angle what the RFORCE servo
+    // complies with; along it the positioning accuracy stays.
+    sim_.sampling.lateral = setup_.radial_clearance * 0.5;
+    sim_.sampling.vertical = setup_.radial_clearance * 0.5;
+    sim_.sampling.angle = 0.0;
+    mated_ = true;
+    out_->motions.push_back(std::move(m));
+  }
+
+  void PlanPush(const ExpandedStep& e, const MotionSpec& spec) {
+    PlannedMotion m = NewMotion(e, Axis::kX);
+    const double search = Fixed().length + Moving().length;
+    std::vector<PredictedContact> all =
+        TranslationHistory(sim_, pose_, 0, search, m.start, &out_->stats);
+    // FITS-IN: the whole moving cylinder on the fixed one, from the face at x = 0 to its length.
+    const double half = 0.5 * Moving().length;
+    const Interval fits(half, Fixed().length - half);
+    if (fits.IsEmpty())
+      throw InfeasibleError(fmt::format("{}: (FITS-IN PEG HOLE) cannot hold: [{}] is {:.4g} in "
+                                        "long and [{} {}] {:.4g} in",
+                                        e.step->loc.ToString(), Fixed().part_name, Fixed().length,
+                                        Moving().part_name, Moving().component_name,
+                                        Moving().length));
+    const double E = mated_ ? scenario_.robot.axis(Axis::kX).accuracy : Lateral();
+    for (PredictedContact& c : all) c.axis_range = c.axis_range.Dilated(E - sim_.sampling.lateral);
+    if (!all.empty()) {
+      const PredictedContact& stop = all.front();
+      if (!fits.Contains(stop.axis_range.lo) || !fits.Contains(stop.axis_range.hi))
+        throw InfeasibleError(fmt::format(
+            "{}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in [{}, {}]",
+            e.step->loc.ToString(), e.Label(), stop.world.ToString(), Num(stop.axis_range.lo),
+            Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi)));
+      for (const PredictedContact& c : all) {
+        if (c.axis_range.lo <= stop.axis_range.hi) m.contacts.push_back(c);
+      }
+      for (PredictedContact& c : m.contacts) c.role = ContactRole::kDesired;  // the end stop
+      m.end = stop.axis_range.hi + E;
+      m.explain.push_back(fmt::format(
+          "the push ends when {} meets {} at x in [{}, {}], where FITS-IN holds (center in [{}, "
+          "{}]): that contact is the goal; the motion may go {:.4g} past it",
+          stop.moving.ToString(), stop.world.ToString(), Num(stop.axis_range.lo),
+          Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi), E));
+      m.must_contact = true;
+      m.expected_termination = "FORCE";
+    } else {
+      m.end = fits.lo + E;
+      m.expected_termination = "POSITION";
+      m.explain.push_back(fmt::format("nothing stops the push: it goes to {} where FITS-IN holds",
+                                      Num(m.end)));
+    }
+    m.absolute = true;
+    m.amount = m.end;
+    m.with = true;
+    m.guard_parameter = "inserting-force";
+    if (spec.force) {
+      std::vector<const sexpr::Node*> tests;
+      Heads(*spec.force, &tests);
+      for (const sexpr::Node* t : tests) m.servos.push_back(t->ToString());
+    }
+    // A hole tilted by the angular uncertainty meets the peg at two points 2c / angle deep; if
+    // that is short of the hole's length, the rotation must comply too.
+    const double jam_depth = 2 * setup_.radial_clearance / std::max(setup_.uncertainty.angle, 1e-9);
+    if (jam_depth < Moving().length) {
+      m.servos.push_back("(RFORCE = 0.)");
+      m.explain.push_back(fmt::format(
+          "tilted by the angular uncertainty {:.4g} rad the hole meets the peg at two points "
+          "2 x {:.4g} / {:.4g} = {:.4g} in deep, short of its {:.4g} in: RFORCE complies too",
+          setup_.uncertainty.angle, setup_.radial_clearance, setup_.uncertainty.angle, jam_depth,
+          Moving().length));
+    }
+    Classify(&m, true);
+    m.guard_parameter = "inserting-force";  // the push's goal force (V.5.3)
+    pos_.x() = m.end;
+    out_->motions.push_back(std::move(m));
+  }
+
+  const Scenario& scenario_;
+  const StrategyLibrary& library_;
+  const AssemblyStep& step_;
+  const ErrorPolicy& policy_;
+  OperationPlan* out_;
+  InsertSetup setup_;
+  SimWorld sim_;
+  MovingPose pose_;
+  Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();  // hand readings in LOCAL-REF (nominal)
+  double r_ = 0.0;
+  double landed_x_ = 0.0;
+  bool backed_off_ = false;
+  double backoff_ = 0.0;
+  double z0_ = 0.0;
+  int edges_ = 0;
+  double side_sign_ = 1.0;
+  bool mated_ = false;
+};
+
+}  // namespace
+
+OperationPlan PlanPegInHole(const Scenario& scenario, const StrategyLibrary& library,
+                            const AssemblyStep& step, const std::string& strategy,
+                            const ErrorPolicy& policy) {
+  OperationPlan plan;
+  Planner(scenario, library, step, policy, &plan).Run(strategy);
+  return plan;
+}
+
+}  // namespace lama::feedback
