@@ -78,3 +78,8 @@ lama_test(where_cli_test LABEL constraints
   SOURCES constraints/where_cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(where_cli_test lama)
+# The feedback planner (issue #7): qualitative simulation, code generation, lama compile.
+lama_test(feedback_compile_test LABEL feedback LABELS e2e
+  SOURCES feedback/compile_test.cc
+  DEPS lama_feedback lama_llama lama_model lama_cli_runner)
+add_dependencies(feedback_compile_test lama)

@@ -21,7 +21,8 @@ std::string NearestFeature(const Primitive& prim, const Eigen::Vector3d& p_C) {
     const double d_end = 0.5 * prim.length - std::abs(p_C.z());
     const double d_side = prim.radius - std::hypot(p_C.x(), p_C.y());
     // A hole's material faces inwards: its wall is its SIDE, its ends are its ends.
-    if (d_end <= std::abs(d_side)) return p_C.z() >= 0 ? "TOP" : "BOTTOM";
+    // A contact at a rim counts as the end face's, as the simulator's ground truth names it.
+    if (d_end <= std::max(std::abs(d_side), 0.25 * prim.radius)) return p_C.z() >= 0 ? "TOP" : "BOTTOM";
     return "SIDE";
   }
   const Eigen::Vector3d half = 0.5 * prim.size;

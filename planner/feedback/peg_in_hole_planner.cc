@@ -334,8 +334,14 @@ class Planner {
   // desired ranges.
   Interval MarkDesired(std::vector<PredictedContact>* contacts) const {
     Interval hull;
+    // Desired: the fixed part against the moving feature (the hole's component or the one it is
+    // cut in; the peg itself) - not, say, the rod's bar coming down on the pin.
+    const Part& held = scenario_.scene.part(setup_.held_part);
+    const Component& mc = held.component(Moving().component);
+    const std::string host = mc.parent >= 0 ? held.component(mc.parent).name : mc.name;
     for (PredictedContact& c : *contacts) {
-      if (c.world.part == Fixed().part_name) {
+      if (c.world.part == Fixed().part_name &&
+          (c.moving.component == mc.name || c.moving.component == host)) {
         c.role = ContactRole::kDesired;
         hull = hull.Hull(c.axis_range);
       }

@@ -1,0 +1,283 @@
+// The feedback planner on the rod-on-pin insertion (thesis V.4, Fig 5.12): the shape of the
+// generated DROP-INTO, the numbers following the geometry, infeasible prerequisites, the golden
+// program and predictions, and the error policy.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/common/error.h"
+#include "engine/model/loader.h"
+#include "llama_runtime/checker.h"
+#include "planner/feedback/compiler.h"
+#include "tests/e2e/cli_runner.h"
+
+namespace lama::feedback {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Src(const std::string& rel) { return std::string(LAMA_SOURCE_DIR) + "/" + rel; }
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void WriteFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+// A copy of the shipped scenes, robot and rod-on-pin scenario in a temporary tree, with
+// `edits` (old, new) applied to scenes/enya15_parts.yaml: a scene variant.
+std::string VariantScenario(const std::string& name,
+                            const std::vector<std::pair<std::string, std::string>>& edits) {
+  const fs::path dir = fs::temp_directory_path() / ("lama_feedback_" + name);
+  fs::remove_all(dir);
+  for (const char* sub : {"scenes", "robots", "scenarios"}) fs::create_directories(dir / sub);
+  for (const auto& e : fs::directory_iterator(Src("scenes"))) {
+    if (e.path().extension() == ".yaml") fs::copy_file(e.path(), dir / "scenes" / e.path().filename());
+  }
+  fs::copy_file(Src("robots/little_robot.yaml"), dir / "robots/little_robot.yaml");
+  fs::copy_file(Src("scenarios/rod_on_pin.yaml"), dir / "scenarios/rod_on_pin.yaml");
+  std::string parts = ReadFile((dir / "scenes/enya15_parts.yaml").string());
+  for (const auto& [from, to] : edits) {
+    const std::size_t at = parts.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) parts.replace(at, from.size(), to);
+  }
+  WriteFile((dir / "scenes/enya15_parts.yaml").string(), parts);
+  return (dir / "scenarios/rod_on_pin.yaml").string();
+}
+
+CompileResult CompileFile(const std::string& scenario_path, const ErrorPolicy& policy = {}) {
+  const Scenario scenario = LoadScenario(scenario_path);
+  const StrategyLibrary lib = StrategyLibrary::LoadDirectory(Src("scenarios/strategies"));
+  return Compile(scenario, lib, policy, "scenarios/rod_on_pin.yaml");
+}
+
+const PlannedMotion& MotionEnding(const CompileResult& r, const std::string& suffix) {
+  for (const PlannedMotion& m : r.operations.at(0).motions) {
+    if (m.label.size() >= suffix.size() &&
+        m.label.compare(m.label.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return m;
+  }
+  throw std::runtime_error("no motion " + suffix);
+}
+
+// The generated code of one motion (from its strategy comment to the next one).
+std::string CodeOf(const CompileResult& r, const std::string& label_suffix) {
+  const std::string key = label_suffix + "  (strategy step";
+  const std::size_t at = r.program.find(key);
+  if (at == std::string::npos) return "";
+  const std::size_t next = r.program.find("\n;; INSERT", at + 1);
+  return r.program.substr(at, next == std::string::npos ? std::string::npos : next - at);
+}
+
+TEST(FeedbackCompileTest, DropIntoHasTheShapeOfFig512) {
+  const CompileResult r = CompileFile(Src("scenarios/rod_on_pin.yaml"));
+  // ROTATE: 0.1 rad guarded by RFORCE, any contact an ERROR.
+  const PlannedMotion& rot = MotionEnding(r, "DROP-INTO/ROTATE");
+  EXPECT_EQ(rot.axis, Axis::kRZ);
+  EXPECT_NEAR(rot.amount, 0.1, 1e-12);
+  const std::string rot_code = CodeOf(r, "DROP-INTO/ROTATE");
+  EXPECT_NE(rot_code.find("(CHANGE R BY 0.1000 WHILE (RFORCE < "), std::string::npos) << rot_code;
+  EXPECT_NE(rot_code.find("(COND ((CONTACT?) (ERROR"), std::string::npos) << rot_code;
+  // SHIFT: a computed distance with its contact test.
+  const PlannedMotion& shift = MotionEnding(r, "DROP-INTO/SHIFT");
+  EXPECT_EQ(shift.axis, Axis::kY);
+  EXPECT_LT(shift.amount, 0.0);  // LEFT-OF (PEG CENTER) (HOLE CENTER): the hole goes to -y
+  const std::string shift_code = CodeOf(r, "DROP-INTO/SHIFT");
+  EXPECT_NE(shift_code.find("(CHANGE Y BY -0."), std::string::npos) << shift_code;
+  EXPECT_NE(shift_code.find("WHILE (YFORCE > (- "), std::string::npos) << shift_code;
+  EXPECT_NE(shift_code.find("(COND ((CONTACT?"), std::string::npos) << shift_code;
+  // LANDING: past the last possible contact with the pin, (CONTACT? X ...) and (T (ERROR)).
+  const PlannedMotion& land = MotionEnding(r, "DROP-INTO/LANDING");
+  EXPECT_TRUE(land.must_contact);
+  EXPECT_EQ(land.guard_parameter, "detect-contact");
+  double last = -1e9;
+  bool pin = false;
+  for (const PredictedContact& c : land.contacts) {
+    if (c.role == ContactRole::kDesired) {
+      last = std::max(last, c.axis_range.hi);
+      pin |= c.world.part == "PISTON-PIN";
+    }
+  }
+  EXPECT_TRUE(pin);
+  EXPECT_GE(land.end, last - 1e-9);
+  const std::string land_code = CodeOf(r, "DROP-INTO/LANDING");
+  EXPECT_NE(land_code.find("WHILE (XFORCE < \"detect-contact\")"), std::string::npos) << land_code;
+  EXPECT_NE(land_code.find("(COND ((CONTACT? X -0."), std::string::npos) << land_code;
+  EXPECT_NE(land_code.find("(T (ERROR"), std::string::npos) << land_code;
+  // The program passes the LLAMA checker.
+  const Scenario scenario = LoadScenario(Src("scenarios/rod_on_pin.yaml"));
+  const llama::CheckResult check = llama::ReadAndCheck(
+      r.program, "gen.llama", scenario.robot, llama::ParameterTable::FromRobot(scenario.robot));
+  EXPECT_TRUE(check.ok()) << (check.errors.empty() ? "" : check.errors[0].ToString());
+}
+
+TEST(FeedbackCompileTest, ShiftIsTheMidpointOfTheLegalRange) {
+  // V.4: LEFT-OF puts the hole center below -E; LANDING's CONTACT needs the tilted mouth over the
+  // pin's face: center >= -(r_pin + r_hole cos t) - h sin t + E. The midpoint of the two.
+  const CompileResult r = CompileFile(Src("scenarios/rod_on_pin.yaml"));
+  const double t = 0.1, r_pin = 0.0805, r_hole = 0.081, h = 0.08, E = 0.01;
+  const double lo = -(r_pin + r_hole * std::cos(t)) - h * std::sin(t) + E, hi = -E;
+  EXPECT_NEAR(MotionEnding(r, "DROP-INTO/SHIFT").amount, 0.5 * (lo + hi), 1e-6);
+}
+
+TEST(FeedbackCompileTest, DistancesFollowTheGeometry) {
+  const CompileResult base = CompileFile(Src("scenarios/rod_on_pin.yaml"));
+  // A looser hole (radius 0.081 -> 0.083): the legal shift range's far end moves out by
+  // 0.002 cos(0.1), the midpoint by half that.
+  const CompileResult loose = CompileFile(VariantScenario(
+      "clearance", {{"radius: 0.081                                 # [T]\n        length: 0.16",
+                     "radius: 0.083                                 # [T]\n        length: 0.16"}}));
+  EXPECT_NEAR(MotionEnding(loose, "DROP-INTO/SHIFT").amount -
+                  MotionEnding(base, "DROP-INTO/SHIFT").amount,
+              -0.5 * 0.002 * std::cos(0.1), 1e-6);
+  // A longer pin (0.55 -> 0.59, centered in the same place): its tip is 0.02 nearer the rod, so
+  // the landing starts 0.02 nearer it and ends at the same place relative to the tip; the push
+  // ends where the bar meets the jaws, 0.02 farther from the tip.
+  const CompileResult longer = CompileFile(VariantScenario(
+      "pin_length", {{"length: 0.55        # [C] a little under", "length: 0.59        # [C] a little under"}}));
+  const PlannedMotion& l0 = MotionEnding(base, "DROP-INTO/LANDING");
+  const PlannedMotion& l1 = MotionEnding(longer, "DROP-INTO/LANDING");
+  EXPECT_NEAR(l1.start - l0.start, 0.02, 1e-6);
+  EXPECT_NEAR(l1.end, l0.end, 2e-3);
+  EXPECT_NEAR(l1.amount - l0.amount, -0.02, 2e-3);
+  EXPECT_NEAR(MotionEnding(longer, "PUSH-INTO/PUSH").end - MotionEnding(base, "PUSH-INTO/PUSH").end,
+              0.02, 2e-3);
+  // A longer small end (0.16 -> 0.20): the tilted mouth is 0.02 farther from the hole's center,
+  // so the landing's contact range moves 0.02 cos(0.1) back and the shift by -0.02 sin(0.1) / 2.
+  const CompileResult deep = CompileFile(VariantScenario(
+      "hole_length",
+      {{"length: 0.16                                  # [T]\n        link: {to: BAR, offset: [0, 0, -0.444]",
+        "length: 0.20                                  # [T]\n        link: {to: BAR, offset: [0, 0, -0.444]"},
+       {"length: 0.16                                  # [T]\n        link: {to: PIN-END-CYL}",
+        "length: 0.20                                  # [T]\n        link: {to: PIN-END-CYL}"}}));
+  EXPECT_NEAR(MotionEnding(deep, "DROP-INTO/SHIFT").amount -
+                  MotionEnding(base, "DROP-INTO/SHIFT").amount,
+              -0.5 * 0.02 * std::sin(0.1), 1e-6);
+  EXPECT_NEAR(MotionEnding(deep, "DROP-INTO/LANDING").end - l0.end, -0.02 * std::cos(0.1), 3e-3);
+}
+
+TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
+  const std::string path = VariantScenario(
+      "fat_pin", {{"radius: 0.0805      # [T]", "radius: 0.0850      # [T]"}});
+  try {
+    CompileFile(path);
+    FAIL() << "expected InfeasibleError";
+  } catch (const InfeasibleError& e) {
+    EXPECT_NE(std::string(e.what()).find("FITS-IN [PISTON-PIN] [PISTON-ROD PIN-END-HOLE]"),
+              std::string::npos)
+        << e.what();
+  }
+  // The CLI exits 3 naming it.
+  const testing::CliResult r =
+      testing::RunLama({"compile", path, "-o", (fs::temp_directory_path() / "fat.llama").string(),
+                        "--strategies", Src("scenarios/strategies")});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("prerequisite (FITS-IN"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("radial clearance -0.004 in"), std::string::npos) << r.err;
+}
+
+TEST(FeedbackCompileTest, AClearanceBeyondThePreReqIsInfeasible) {
+  // PEG-IN-HOLE's (PRE-REQS (CLEARANCE < 0.01)): a hole 0.02 in too big.
+  const std::string path = VariantScenario(
+      "loose_fit",
+      {{"radius: 0.081                                 # [T]\n        length: 0.16",
+        "radius: 0.1005                                # [T]\n        length: 0.16"}});
+  try {
+    CompileFile(path);
+    FAIL() << "expected InfeasibleError";
+  } catch (const InfeasibleError& e) {
+    EXPECT_NE(std::string(e.what()).find("(CLEARANCE < 0.01) of PEG-IN-HOLE fails"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// Regenerate after an intended change (from the source directory):
+//   build/release/lama compile scenarios/rod_on_pin.yaml -o tests/feedback/golden/rod_on_pin.llama
+//     --predictions tests/feedback/golden/rod_on_pin.predictions.json
+TEST(FeedbackCompileTest, GoldenProgramAndPredictions) {
+  // Paths relative to the source directory, as the regeneration command names them.
+  fs::current_path(LAMA_SOURCE_DIR);
+  const Scenario scenario = LoadScenario("scenarios/rod_on_pin.yaml");
+  const CompileResult r = Compile(scenario, StrategyLibrary::LoadDirectory("scenarios/strategies"),
+                                  {}, "scenarios/rod_on_pin.yaml");
+  EXPECT_EQ(r.program, ReadFile(Src("tests/feedback/golden/rod_on_pin.llama")));
+  EXPECT_EQ(r.predictions.dump(2) + "\n",
+            ReadFile(Src("tests/feedback/golden/rod_on_pin.predictions.json")));
+}
+
+TEST(FeedbackCompileTest, PredictionsListEveryMotionAndContact) {
+  const CompileResult r = CompileFile(Src("scenarios/rod_on_pin.yaml"));
+  const nlohmann::json& motions = r.predictions["operations"][0]["motions"];
+  ASSERT_EQ(motions.size(), 9u);  // DROP-INTO 3, MATE 5, PUSH-INTO 1
+  const nlohmann::json& land = motions[2];
+  EXPECT_EQ(land["label"], "INSERT/DO/PEG-IN-HOLE/DROP/DROP-INTO/LANDING");
+  EXPECT_EQ(land["expected_termination"], "FORCE");
+  EXPECT_EQ(land["strategy_step"]["file"], Src("scenarios/strategies") + "/peg_in_hole.lisp");
+  ASSERT_FALSE(land["contacts"].empty());
+  const nlohmann::json& c = land["contacts"][0];
+  EXPECT_EQ(c["world"].get<std::string>().rfind("PISTON-PIN/PIN/", 0), 0u);
+  EXPECT_EQ(c["moving"].get<std::string>().rfind("PISTON-ROD/", 0), 0u);
+  EXPECT_EQ(c["role"], "desired");
+  EXPECT_LT(c["axis_range"][0].get<double>(), c["axis_range"][1].get<double>());
+  // The program line of each motion holds its motion form.
+  std::vector<std::string> lines;
+  std::stringstream ss(r.program);
+  for (std::string l; std::getline(ss, l);) lines.push_back(l);
+  for (const nlohmann::json& m : motions) {
+    const int line = m["program_line"].get<int>();
+    ASSERT_GE(line, 1);
+    ASSERT_LE(line, static_cast<int>(lines.size()));
+    EXPECT_EQ(lines[static_cast<std::size_t>(line - 1)].rfind(
+                  "(" + m["command"].get<std::string>() + " " + m["axis"].get<std::string>(), 0),
+              0u)
+        << m["label"] << ": " << lines[static_cast<std::size_t>(line - 1)];
+  }
+}
+
+TEST(FeedbackCompileTest, ThePolicyDecidesTheErrorBranches) {
+  const ErrorPolicy policy = LoadErrorPolicyText(R"(lama: error-policy
+defaults: {accidental-contact: fatal, missed-contact: fatal}
+rules:
+  - step: DROP-INTO/ROTATE
+    decision: ignore
+  - step: DROP-INTO/LANDING
+    kind: missed-contact
+    decision: correct
+    action: '(ERROR "corrective action: retry the landing")'
+)",
+                                                 "policy.yaml");
+  const CompileResult r = CompileFile(Src("scenarios/rod_on_pin.yaml"), policy);
+  const std::string rot = CodeOf(r, "DROP-INTO/ROTATE");
+  EXPECT_EQ(rot.find("(COND"), std::string::npos) << rot;
+  EXPECT_NE(rot.find("ignored (policy.yaml:"), std::string::npos) << rot;
+  EXPECT_NE(CodeOf(r, "DROP-INTO/LANDING").find("(T (ERROR \"corrective action"), std::string::npos);
+  bool listed = false;
+  for (const ErrorQuestion& q : r.questions)
+    listed |= q.motion.ends_with("DROP-INTO/ROTATE") && q.decision == ErrorDecision::kIgnore;
+  EXPECT_TRUE(listed);
+}
+
+TEST(FeedbackCompileTest, AMalformedPolicyIsLocated) {
+  try {
+    LoadErrorPolicyText("lama: error-policy\nrules:\n  - step: X\n    decision: maybe\n", "p.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.yaml:4:15"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ignore, fatal or correct"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace lama::feedback
