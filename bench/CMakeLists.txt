@@ -22,3 +22,7 @@ target_compile_definitions(physics_fit_study PRIVATE LAMA_SOURCE_DIR="${PROJECT_
 add_executable(spatial_bench spatial_bench.cc)
 target_link_libraries(spatial_bench PRIVATE lama_options lama_constraint_ranges benchmark::benchmark)
 target_compile_definitions(spatial_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Feedback planner: compile time of an INSERT (issue #7; goal for the piston plan: < 2 s).
+add_executable(feedback_bench feedback_bench.cc)
+target_link_libraries(feedback_bench PRIVATE lama_options lama_feedback benchmark::benchmark)
+target_compile_definitions(feedback_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -43,15 +43,13 @@ std::string FindStrategies(const CompileOptions& opt) {
 
 int RunCompile(const CompileOptions& opt) {
   const Scenario scenario = LoadScenario(opt.scenario);
-  const lama::StrategyLibrary library =
-      lama::StrategyLibrary::LoadDirectory(FindStrategies(opt));
+  const lama::StrategyLibrary library = lama::StrategyLibrary::LoadDirectory(FindStrategies(opt));
   const feedback::ErrorPolicy policy =
       opt.policy.empty() ? feedback::ErrorPolicy{} : feedback::LoadErrorPolicy(opt.policy);
   const feedback::CompileResult result = feedback::Compile(scenario, library, policy, opt.scenario);
   // The generated program must pass the checker before it is written (issue #4).
-  const llama::CheckResult check =
-      llama::ReadAndCheck(result.program, opt.output, scenario.robot,
-                          llama::ParameterTable::FromRobot(scenario.robot));
+  const llama::CheckResult check = llama::ReadAndCheck(
+      result.program, opt.output, scenario.robot, llama::ParameterTable::FromRobot(scenario.robot));
   if (!check.ok()) {
     for (const llama::Diagnostic& d : check.errors) std::cerr << d.ToString() << "\n";
     throw InternalError("the generated program does not pass the LLAMA checker");
@@ -73,7 +71,8 @@ int RunCompile(const CompileOptions& opt) {
   std::cout << fmt::format("error questions (V.3.2), decided by {}:\n",
                            policy.file.empty() ? "the built-in defaults" : policy.file);
   for (const feedback::ErrorQuestion& q : result.questions) {
-    std::cout << fmt::format("  - {}\n    -> {}{} ({})\n", q.question, feedback::ToString(q.decision),
+    std::cout << fmt::format("  - {}\n    -> {}{} ({})\n", q.question,
+                             feedback::ToString(q.decision),
                              q.action.empty() ? "" : ": " + q.action, q.rule);
   }
   if (opt.explain) {

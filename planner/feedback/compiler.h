@@ -15,8 +15,8 @@
 namespace lama::feedback {
 
 struct CompileResult {
-  std::string program;        // LLAMA text
-  nlohmann::json predictions;  // docs/predictions.md
+  std::string program;               // LLAMA text
+  nlohmann::json predictions;        // docs/predictions.md
   std::vector<std::string> explain;  // per motion, why each number was chosen
   std::vector<ErrorQuestion> questions;
   std::vector<OperationPlan> operations;

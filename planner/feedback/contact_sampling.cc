@@ -22,7 +22,8 @@ std::string NearestFeature(const Primitive& prim, const Eigen::Vector3d& p_C) {
     const double d_side = prim.radius - std::hypot(p_C.x(), p_C.y());
     // A hole's material faces inwards: its wall is its SIDE, its ends are its ends.
     // A contact at a rim counts as the end face's, as the simulator's ground truth names it.
-    if (d_end <= std::max(std::abs(d_side), 0.25 * prim.radius)) return p_C.z() >= 0 ? "TOP" : "BOTTOM";
+    if (d_end <= std::max(std::abs(d_side), 0.25 * prim.radius))
+      return p_C.z() >= 0 ? "TOP" : "BOTTOM";
     return "SIDE";
   }
   const Eigen::Vector3d half = 0.5 * prim.size;
@@ -52,7 +53,8 @@ FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int 
       const spatial::Hole& hole = object.holes[static_cast<std::size_t>(h)];
       const Component& hc = part.component(hole.component);
       const Eigen::Vector3d p_H = (X_WP * hc.X_PC).inverse() * p_W;
-      if (hc.primitive.is_cylindrical() && std::hypot(p_H.x(), p_H.y()) < hc.primitive.radius * 1.02 &&
+      if (hc.primitive.is_cylindrical() &&
+          std::hypot(p_H.x(), p_H.y()) < hc.primitive.radius * 1.02 &&
           std::abs(p_H.z()) < 0.5 * hc.primitive.length - 1e-3) {
         f.component = hc.name;
         f.feature = "SIDE";
@@ -323,9 +325,8 @@ std::vector<PredictedContact> RotationHistory(const SimWorld& sim, const MovingP
   const Eigen::Vector3d p_axis_W = pose.X_offset * sim.setup.X_WH.translation();
   const RigidTransform X_WA(p_axis_W);
   return History(
-      sim, pose, Samples(sim, {0, 1, 2}, false), std::abs(angle), start, sign,
-      sim.sampling.angle, 0.002,
-      [&](double t) { return Perturbation(p_axis_W, Eigen::Vector3d::Zero(), sign * t); },
+      sim, pose, Samples(sim, {0, 1, 2}, false), std::abs(angle), start, sign, sim.sampling.angle,
+      0.002, [&](double t) { return Perturbation(p_axis_W, Eigen::Vector3d::Zero(), sign * t); },
       [&](const SpatialObject& obj) {
         return spatial::RotationContacts(sim.world, obj, X_WA, angle, {}, 1e-3);
       },

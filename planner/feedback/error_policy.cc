@@ -11,10 +11,12 @@ namespace lama::feedback {
 namespace {
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-ErrorDecision GetDecision(const yaml::Document& doc, const YAML::Node& node, std::string_view what) {
+ErrorDecision GetDecision(const yaml::Document& doc, const YAML::Node& node,
+                          std::string_view what) {
   const std::string v = yaml::GetString(doc, node, what);
   if (v == "ignore") return ErrorDecision::kIgnore;
   if (v == "fatal") return ErrorDecision::kFatal;
@@ -75,9 +77,12 @@ ErrorPolicy Parse(const yaml::Document& doc) {
 
 std::string_view ToString(ErrorDecision d) {
   switch (d) {
-    case ErrorDecision::kIgnore: return "ignore";
-    case ErrorDecision::kFatal: return "fatal";
-    case ErrorDecision::kCorrect: return "correct";
+    case ErrorDecision::kIgnore:
+      return "ignore";
+    case ErrorDecision::kFatal:
+      return "fatal";
+    case ErrorDecision::kCorrect:
+      return "correct";
   }
   return "?";
 }

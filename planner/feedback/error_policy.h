@@ -14,11 +14,11 @@
 namespace lama::feedback {
 
 struct PolicyRule {
-  std::string step;     // matches a motion whose label ends with this ("DROP-INTO/ROTATE"); "" any
-  std::string kind;     // "accidental-contact", "missed-contact" or "" (both)
-  std::string object;   // matches a contact whose world feature starts with this part; "" any
+  std::string step;    // matches a motion whose label ends with this ("DROP-INTO/ROTATE"); "" any
+  std::string kind;    // "accidental-contact", "missed-contact" or "" (both)
+  std::string object;  // matches a contact whose world feature starts with this part; "" any
   ErrorDecision decision = ErrorDecision::kFatal;
-  std::string action;   // kCorrect: LLAMA forms run in the branch instead of (ERROR)
+  std::string action;  // kCorrect: LLAMA forms run in the branch instead of (ERROR)
   SourceLocation loc;
 };
 

@@ -30,8 +30,7 @@ CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePos
     if (f.component < 0)
       throw InputError(ref[1].loc, "part " + part.name + " has no component " + ref[1].text);
     if (part.component(f.component).primitive.type != type)
-      throw InputError(ref[1].loc,
-                       fmt::format("{} {} is not {}", part.name, ref[1].text, what));
+      throw InputError(ref[1].loc, fmt::format("{} {} is not {}", part.name, ref[1].text, what));
   } else {
     for (std::size_t c = 0; c < part.components.size(); ++c) {
       if (part.components[c].primitive.type == type) {
@@ -40,7 +39,8 @@ CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePos
       }
     }
     if (f.component < 0)
-      throw InputError(ref.loc, fmt::format("part {} has no component that is {}", part.name, what));
+      throw InputError(ref.loc,
+                       fmt::format("part {} has no component that is {}", part.name, what));
   }
   const Component& comp = part.component(f.component);
   f.part_name = part.name;

@@ -34,7 +34,7 @@ struct CylinderFeature {
 // Uncertainty of the held object relative to the fixed one (V.2.1), as bounds in R's axes: the sum
 // of both placements' declared uncertainty and the robot's positioning accuracy.
 struct RelativeUncertainty {
-  double lateral = 0.0;  // in, along R's x and y (T's xy plane)
+  double lateral = 0.0;   // in, along R's x and y (T's xy plane)
   double vertical = 0.0;  // in, along R's z
   double angle = 0.0;     // rad, about R's z
   std::string explanation;
@@ -49,10 +49,10 @@ struct InsertSetup {
   // The fixed object's mating face center and the approach direction (R's x) in W.
   Eigen::Vector3d p_W_face = Eigen::Vector3d::Zero();
   Eigen::Vector3d approach_W = Eigen::Vector3d::UnitX();
-  double yaw = 0.0;               // R's rotation about T's z (a multiple of pi/2)
-  RigidTransform X_WR;            // R: origin at the face center, x the approach
-  RigidTransform X_WLocal;        // LOCAL-REF: R moved so hand readings = moving center - face
-  RigidTransform X_WH;            // the hand at the start (nominal)
+  double yaw = 0.0;         // R's rotation about T's z (a multiple of pi/2)
+  RigidTransform X_WR;      // R: origin at the face center, x the approach
+  RigidTransform X_WLocal;  // LOCAL-REF: R moved so hand readings = moving center - face
+  RigidTransform X_WH;      // the hand at the start (nominal)
   Eigen::Vector3d p_R_start = Eigen::Vector3d::Zero();  // the moving feature's center in R
   double r_start = 0.0;  // the hand's RPOS in LOCAL-REF at the start (rad)
   RelativeUncertainty uncertainty;

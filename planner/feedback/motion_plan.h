@@ -28,8 +28,8 @@ std::string_view ToString(ContactRole role);  // "desired", "accidental"
 // One potential contact of a motion (V.2.2): the two features, where along the motion's axis it
 // may happen (in LOCAL-REF: in, or rad for R), and how it is classified.
 struct PredictedContact {
-  FeatureName moving;  // a feature of the hand or of what it holds
-  FeatureName world;   // a feature of the fixed object it may meet
+  FeatureName moving;            // a feature of the hand or of what it holds
+  FeatureName world;             // a feature of the fixed object it may meet
   spatial::Interval axis_range;  // axis positions at which it may begin (earliest, latest)
   ContactRole role = ContactRole::kAccidental;
   bool ambiguous = false;    // its range overlaps that of a contact with another object (V.2.2 (4))
@@ -47,14 +47,14 @@ struct ErrorQuestion {
   std::string kind;      // "accidental-contact" or "missed-contact"
   std::string question;  // as the thesis's system would have asked it
   ErrorDecision decision = ErrorDecision::kFatal;
-  std::string action;    // kCorrect: the user's LLAMA forms
-  std::string rule;      // where the decision came from: "default", "policy FILE:LINE"
+  std::string action;  // kCorrect: the user's LLAMA forms
+  std::string rule;    // where the decision came from: "default", "policy FILE:LINE"
 };
 
 // A single-axis motion, fully specified (V.3.2).
 struct PlannedMotion {
-  std::string label;       // "PEG-IN-HOLE/DROP/DROP-INTO/SHIFT"
-  std::string plan_step;   // the plan step it comes from, e.g. "(INSERT OBJ1: ...)"
+  std::string label;            // "PEG-IN-HOLE/DROP/DROP-INTO/SHIFT"
+  std::string plan_step;        // the plan step it comes from, e.g. "(INSERT OBJ1: ...)"
   SourceLocation plan_loc;      // where that step is written
   SourceLocation strategy_loc;  // where the strategy step is written
   Axis axis = Axis::kX;         // X Y Z or RZ, in LOCAL-REF
@@ -64,10 +64,10 @@ struct PlannedMotion {
   double end = 0.0;             // the commanded end position
   // The guard: WHILE (channel < threshold) in the motion's direction, or a WITH goal + servos.
   bool with = false;
-  std::string guard_parameter;   // "detect-contact", "emergency-stop", "inserting-force", ...
-  double torque_arm_in = 0.0;    // RZ: the guard force acts this far from the axis (in)
-  std::vector<std::string> servos;  // WITH: "(YFORCE = 0.)", ...
-  bool must_contact = false;     // a desired contact is the goal: (T (ERROR)) if it is missed
+  std::string guard_parameter;       // "detect-contact", "emergency-stop", "inserting-force", ...
+  double torque_arm_in = 0.0;        // RZ: the guard force acts this far from the axis (in)
+  std::vector<std::string> servos;   // WITH: "(YFORCE = 0.)", ...
+  bool must_contact = false;         // a desired contact is the goal: (T (ERROR)) if it is missed
   std::string expected_termination;  // "POSITION" or "FORCE"
   std::vector<PredictedContact> contacts;
   std::vector<std::string> explain;  // why each number was chosen (--explain)

@@ -55,7 +55,7 @@ std::string ArgOf(const sexpr::Node& n) {
 }
 
 struct Relation {
-  int axis = -1;   // R axis
+  int axis = -1;    // R axis
   double side = 0;  // the moving center must end on this side (+1 / -1) of the fixed one's
 };
 
@@ -127,8 +127,9 @@ class Planner {
           "{}: prerequisite {} fails: the peg's radius {:.4g} in is not smaller than the hole's "
           "{:.4g} in (radial clearance {:.4g} in)",
           step_.loc.ToString(), fits, setup_.peg.radius, setup_.hole.radius, c));
-    out_->prerequisites.push_back(fmt::format("{} holds: radial clearance {:.4g} in = {:.4g} - {:.4g}",
-                                              fits, c, setup_.hole.radius, setup_.peg.radius));
+    out_->prerequisites.push_back(
+        fmt::format("{} holds: radial clearance {:.4g} in = {:.4g} - {:.4g}", fits, c,
+                    setup_.hole.radius, setup_.peg.radius));
     std::vector<const Strategy*> seen;
     for (const ExpandedStep& e : steps) {
       for (const std::string& name : e.path) {
@@ -153,8 +154,8 @@ class Planner {
             "{}: prerequisite {} of {} fails: the radial clearance of [{}] in [{} {}] is {:.4g} in",
             p.loc.ToString(), p.ToString(), s.name, setup_.peg.part_name, setup_.hole.part_name,
             setup_.hole.component_name, clearance));
-      out_->prerequisites.push_back(fmt::format("{} of {} holds: clearance {:.4g} in",
-                                                p.ToString(), s.name, clearance));
+      out_->prerequisites.push_back(
+          fmt::format("{} of {} holds: clearance {:.4g} in", p.ToString(), s.name, clearance));
       return;
     }
     throw InputError(p.loc, "the feedback planner cannot test the prerequisite " + p.ToString());
@@ -182,8 +183,9 @@ class Planner {
       q.question = fmt::format(
           "{} may touch {} with {} at {} in [{}, {}]{}{}: ignore it, treat it as fatal, or correct "
           "it?",
-          m->label, c.world.ToString(), c.moving.ToString(), ToString(m->axis), Num(c.axis_range.lo),
-          Num(c.axis_range.hi), c.unavoidable ? " (from every pose of the range)" : "",
+          m->label, c.world.ToString(), c.moving.ToString(), ToString(m->axis),
+          Num(c.axis_range.lo), Num(c.axis_range.hi),
+          c.unavoidable ? " (from every pose of the range)" : "",
           c.ambiguous ? " (ambiguous: it overlaps a contact with another object)" : "");
       policy_.Decide(&q, c.world.part);
       m->questions.push_back(q);
@@ -192,8 +194,10 @@ class Planner {
       ErrorQuestion q;
       q.motion = m->label;
       q.kind = "accidental-contact";
-      q.question = fmt::format("{} should touch nothing; if it stops on a contact: ignore, fatal, or "
-                               "correct?", m->label);
+      q.question = fmt::format(
+          "{} should touch nothing; if it stops on a contact: ignore, fatal, or "
+          "correct?",
+          m->label);
       policy_.Decide(&q, "");
       m->questions.push_back(q);
     }
@@ -298,10 +302,10 @@ class Planner {
       const double tilt = std::abs(r_ - setup_.r_start);
       const double w = Fixed().radius + Moving().radius * std::cos(tilt);
       legal = legal.Intersect(Interval(-w - mouth[k] + E, w - mouth[k] - E));
-      why2 = fmt::format("{}'s CONTACT needs the mouth (now at {}) within {:.4f} = {:.4g} + {:.4g} "
-                         "cos({:.4g}) of the face's center, less {:.4g}",
-                         next->step->name, Num(mouth[k]), w, Fixed().radius, Moving().radius, tilt,
-                         E);
+      why2 = fmt::format(
+          "{}'s CONTACT needs the mouth (now at {}) within {:.4f} = {:.4g} + {:.4g} "
+          "cos({:.4g}) of the face's center, less {:.4g}",
+          next->step->name, Num(mouth[k]), w, Fixed().radius, Moving().radius, tilt, E);
     }
     if (legal.IsEmpty())
       throw InfeasibleError(fmt::format(
@@ -315,11 +319,12 @@ class Planner {
     m.contacts = TranslationHistory(sim_, pose_, k, d, m.start, &out_->stats);
     m.expected_termination = "POSITION";
     Classify(&m, !m.contacts.empty());
-    m.explain.push_back(fmt::format(
-        "legal displacements [{}, {}]: {} puts the moving center on the {} side of 0 by {:.4g}; {}; "
-        "the midpoint {} is chosen (V.4), putting the center at {}",
-        Num(legal.lo), Num(legal.hi), e.step->such_that->ToString(), rel.side < 0 ? "-" : "+",
-        E, why2, Num(d), Num(c[k] + d)));
+    m.explain.push_back(
+        fmt::format("legal displacements [{}, {}]: {} puts the moving center on the {} side of 0 "
+                    "by {:.4g}; {}; "
+                    "the midpoint {} is chosen (V.4), putting the center at {}",
+                    Num(legal.lo), Num(legal.hi), e.step->such_that->ToString(),
+                    rel.side < 0 ? "-" : "+", E, why2, Num(d), Num(c[k] + d)));
     m.explain.push_back(m.contacts.empty()
                             ? "contact history: nothing can be touched, guard \"emergency-stop\""
                             : fmt::format("contact history: {} possible contact(s), guard "
@@ -386,10 +391,9 @@ class Planner {
         Num(m.start), search, Fixed().part_name, Num(desired.lo), Num(desired.hi),
         m.contacts.empty() ? 0 : m.contacts.front().samples, Lateral()));
     m.explain.push_back(fmt::format(
-        "distance {} goes past the last possible contact with [{}] (V.4, Fig 5.13){}", Num(m.amount),
-        Fixed().part_name,
-        ambiguous ? "; the contacts are ambiguous, so the test only makes sure one happened"
-                  : ""));
+        "distance {} goes past the last possible contact with [{}] (V.4, Fig 5.13){}",
+        Num(m.amount), Fixed().part_name,
+        ambiguous ? "; the contacts are ambiguous, so the test only makes sure one happened" : ""));
     pose_ = Translated(sim_, pose_, 0, desired.Center() - pos_.x());
     pos_.x() = desired.Center();
     landed_x_ = pos_.x();
@@ -434,8 +438,8 @@ class Planner {
       throw InputError(between->loc, "BETWEEN takes a feature and two positions");
     PlannedMotion m = NewMotion(e, Axis::kZ);
     m.absolute = true;
-    m.amount_expr = fmt::format("(//$ (+$ {} {}) 2.0)", (*between)[2].ToString(),
-                                (*between)[3].ToString());
+    m.amount_expr =
+        fmt::format("(//$ (+$ {} {}) 2.0)", (*between)[2].ToString(), (*between)[3].ToString());
     m.amount = z0_;
     m.end = z0_;
     m.guard_parameter = "emergency-stop";
@@ -520,18 +524,19 @@ class Planner {
     const double half = 0.5 * Moving().length;
     const Interval fits(half, Fixed().length - half);
     if (fits.IsEmpty())
-      throw InfeasibleError(fmt::format("{}: (FITS-IN PEG HOLE) cannot hold: [{}] is {:.4g} in "
-                                        "long and [{} {}] {:.4g} in",
-                                        e.step->loc.ToString(), Fixed().part_name, Fixed().length,
-                                        Moving().part_name, Moving().component_name,
-                                        Moving().length));
+      throw InfeasibleError(
+          fmt::format("{}: (FITS-IN PEG HOLE) cannot hold: [{}] is {:.4g} in "
+                      "long and [{} {}] {:.4g} in",
+                      e.step->loc.ToString(), Fixed().part_name, Fixed().length, Moving().part_name,
+                      Moving().component_name, Moving().length));
     const double E = mated_ ? scenario_.robot.axis(Axis::kX).accuracy : Lateral();
     for (PredictedContact& c : all) c.axis_range = c.axis_range.Dilated(E - sim_.sampling.lateral);
     if (!all.empty()) {
       const PredictedContact& stop = all.front();
       if (!fits.Contains(stop.axis_range.lo) || !fits.Contains(stop.axis_range.hi))
         throw InfeasibleError(fmt::format(
-            "{}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in [{}, {}]",
+            "{}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in [{}, "
+            "{}]",
             e.step->loc.ToString(), e.Label(), stop.world.ToString(), Num(stop.axis_range.lo),
             Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi)));
       for (const PredictedContact& c : all) {
@@ -549,8 +554,8 @@ class Planner {
     } else {
       m.end = fits.lo + E;
       m.expected_termination = "POSITION";
-      m.explain.push_back(fmt::format("nothing stops the push: it goes to {} where FITS-IN holds",
-                                      Num(m.end)));
+      m.explain.push_back(
+          fmt::format("nothing stops the push: it goes to {} where FITS-IN holds", Num(m.end)));
     }
     m.absolute = true;
     m.amount = m.end;

@@ -42,7 +42,8 @@ std::string VariantScenario(const std::string& name,
   fs::remove_all(dir);
   for (const char* sub : {"scenes", "robots", "scenarios"}) fs::create_directories(dir / sub);
   for (const auto& e : fs::directory_iterator(Src("scenes"))) {
-    if (e.path().extension() == ".yaml") fs::copy_file(e.path(), dir / "scenes" / e.path().filename());
+    if (e.path().extension() == ".yaml")
+      fs::copy_file(e.path(), dir / "scenes" / e.path().filename());
   }
   fs::copy_file(Src("robots/little_robot.yaml"), dir / "robots/little_robot.yaml");
   fs::copy_file(Src("scenarios/rod_on_pin.yaml"), dir / "scenarios/rod_on_pin.yaml");
@@ -136,16 +137,18 @@ TEST(FeedbackCompileTest, DistancesFollowTheGeometry) {
   // A looser hole (radius 0.081 -> 0.083): the legal shift range's far end moves out by
   // 0.002 cos(0.1), the midpoint by half that.
   const CompileResult loose = CompileFile(VariantScenario(
-      "clearance", {{"radius: 0.081                                 # [T]\n        length: 0.16",
-                     "radius: 0.083                                 # [T]\n        length: 0.16"}}));
-  EXPECT_NEAR(MotionEnding(loose, "DROP-INTO/SHIFT").amount -
-                  MotionEnding(base, "DROP-INTO/SHIFT").amount,
-              -0.5 * 0.002 * std::cos(0.1), 1e-6);
+      "clearance",
+      {{"radius: 0.081                                 # [T]\n        length: 0.16",
+        "radius: 0.083                                 # [T]\n        length: 0.16"}}));
+  EXPECT_NEAR(
+      MotionEnding(loose, "DROP-INTO/SHIFT").amount - MotionEnding(base, "DROP-INTO/SHIFT").amount,
+      -0.5 * 0.002 * std::cos(0.1), 1e-6);
   // A longer pin (0.55 -> 0.59, centered in the same place): its tip is 0.02 nearer the rod, so
   // the landing starts 0.02 nearer it and ends at the same place relative to the tip; the push
   // ends where the bar meets the jaws, 0.02 farther from the tip.
   const CompileResult longer = CompileFile(VariantScenario(
-      "pin_length", {{"length: 0.55        # [C] a little under", "length: 0.59        # [C] a little under"}}));
+      "pin_length",
+      {{"length: 0.55        # [C] a little under", "length: 0.59        # [C] a little under"}}));
   const PlannedMotion& l0 = MotionEnding(base, "DROP-INTO/LANDING");
   const PlannedMotion& l1 = MotionEnding(longer, "DROP-INTO/LANDING");
   EXPECT_NEAR(l1.start - l0.start, 0.02, 1e-6);
@@ -157,19 +160,21 @@ TEST(FeedbackCompileTest, DistancesFollowTheGeometry) {
   // so the landing's contact range moves 0.02 cos(0.1) back and the shift by -0.02 sin(0.1) / 2.
   const CompileResult deep = CompileFile(VariantScenario(
       "hole_length",
-      {{"length: 0.16                                  # [T]\n        link: {to: BAR, offset: [0, 0, -0.444]",
-        "length: 0.20                                  # [T]\n        link: {to: BAR, offset: [0, 0, -0.444]"},
+      {{"length: 0.16                                  # [T]\n        link: {to: BAR, offset: [0, "
+        "0, -0.444]",
+        "length: 0.20                                  # [T]\n        link: {to: BAR, offset: [0, "
+        "0, -0.444]"},
        {"length: 0.16                                  # [T]\n        link: {to: PIN-END-CYL}",
         "length: 0.20                                  # [T]\n        link: {to: PIN-END-CYL}"}}));
-  EXPECT_NEAR(MotionEnding(deep, "DROP-INTO/SHIFT").amount -
-                  MotionEnding(base, "DROP-INTO/SHIFT").amount,
-              -0.5 * 0.02 * std::sin(0.1), 1e-6);
+  EXPECT_NEAR(
+      MotionEnding(deep, "DROP-INTO/SHIFT").amount - MotionEnding(base, "DROP-INTO/SHIFT").amount,
+      -0.5 * 0.02 * std::sin(0.1), 1e-6);
   EXPECT_NEAR(MotionEnding(deep, "DROP-INTO/LANDING").end - l0.end, -0.02 * std::cos(0.1), 3e-3);
 }
 
 TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
-  const std::string path = VariantScenario(
-      "fat_pin", {{"radius: 0.0805      # [T]", "radius: 0.0850      # [T]"}});
+  const std::string path =
+      VariantScenario("fat_pin", {{"radius: 0.0805      # [T]", "radius: 0.0850      # [T]"}});
   try {
     CompileFile(path);
     FAIL() << "expected InfeasibleError";
@@ -190,9 +195,8 @@ TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
 TEST(FeedbackCompileTest, AClearanceBeyondThePreReqIsInfeasible) {
   // PEG-IN-HOLE's (PRE-REQS (CLEARANCE < 0.01)): a hole 0.02 in too big.
   const std::string path = VariantScenario(
-      "loose_fit",
-      {{"radius: 0.081                                 # [T]\n        length: 0.16",
-        "radius: 0.1005                                # [T]\n        length: 0.16"}});
+      "loose_fit", {{"radius: 0.081                                 # [T]\n        length: 0.16",
+                     "radius: 0.1005                                # [T]\n        length: 0.16"}});
   try {
     CompileFile(path);
     FAIL() << "expected InfeasibleError";
@@ -262,7 +266,8 @@ rules:
   const std::string rot = CodeOf(r, "DROP-INTO/ROTATE");
   EXPECT_EQ(rot.find("(COND"), std::string::npos) << rot;
   EXPECT_NE(rot.find("ignored (policy.yaml:"), std::string::npos) << rot;
-  EXPECT_NE(CodeOf(r, "DROP-INTO/LANDING").find("(T (ERROR \"corrective action"), std::string::npos);
+  EXPECT_NE(CodeOf(r, "DROP-INTO/LANDING").find("(T (ERROR \"corrective action"),
+            std::string::npos);
   bool listed = false;
   for (const ErrorQuestion& q : r.questions)
     listed |= q.motion.ends_with("DROP-INTO/ROTATE") && q.decision == ErrorDecision::kIgnore;
