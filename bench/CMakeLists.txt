@@ -31,3 +31,7 @@ target_compile_definitions(run_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_D
 add_executable(pickplace_bench pickplace_bench.cc)
 target_link_libraries(pickplace_bench PRIVATE lama_options lama_pickplace lama_model fmt::fmt)
 target_compile_definitions(pickplace_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Feedback planner: compile time of an INSERT (issue #7; goal for the piston plan: < 2 s).
+add_executable(feedback_bench feedback_bench.cc)
+target_link_libraries(feedback_bench PRIVATE lama_options lama_feedback benchmark::benchmark)
+target_compile_definitions(feedback_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

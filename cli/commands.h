@@ -17,5 +17,6 @@ void RegisterWhere(CLI::App& app, Runner* run);
 void RegisterRun(CLI::App& app, Runner* run);
 void RegisterGrasps(CLI::App& app, Runner* run);
 void RegisterPath(CLI::App& app, Runner* run);
+void RegisterCompile(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   RegisterRun(app, &run);
   RegisterGrasps(app, &run);
   RegisterPath(app, &run);
+  RegisterCompile(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
