@@ -3,8 +3,7 @@
 // validation of the predicted contacts (issue #9). See cli/run_pipeline.h.
 //
 // Exit codes: 0 the goal is met, the program finished and validation passed; 1 otherwise
-// (including a program ERROR); 2 bad input; 3 no plan (the scenario needs compiling, which this
-// build cannot do without --program).
+// (including a program ERROR); 2 bad input; 3 no plan (the feedback planner found no program).
 
 #include <fmt/format.h>
 
@@ -13,8 +12,11 @@
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/output.h"
 #include "cli/run_pipeline.h"
 #include "engine/common/error.h"
+#include "engine/model/loader.h"
+#include "planner/feedback/compiler.h"
 
 namespace lama::cli {
 namespace {
@@ -51,14 +53,34 @@ void ParseSize(const std::string& text, RenderRequest* r) {
   r->height = number(text.substr(x + 1));
 }
 
+// The strategy library beside the scenario, else the source tree's.
+std::string FindStrategies(const std::string& scenario) {
+  const std::filesystem::path beside = std::filesystem::path(scenario).parent_path() / "strategies";
+  if (std::filesystem::is_directory(beside)) return beside.string();
+  const std::string built = std::string(LAMA_DATA_DIR) + "/scenarios/strategies";
+  if (std::filesystem::is_directory(built)) return built;
+  throw InputError(SourceLocation{scenario, 0, 0}, "cannot find the strategy library");
+}
+
+// Without --program: the scenario's plan compiled by the feedback planner (lama compile) into
+// DIR/program.llama and DIR/predictions.json. Throws InfeasibleError (exit 3) when no program
+// exists for the plan.
+void CompileInto(RunRequest* req, const std::string& dir) {
+  const Scenario scenario = LoadScenario(req->scenario_path);
+  const StrategyLibrary library =
+      StrategyLibrary::LoadDirectory(FindStrategies(req->scenario_path));
+  const feedback::CompileResult compiled =
+      feedback::Compile(scenario, library, feedback::ErrorPolicy{}, req->scenario_path);
+  std::filesystem::create_directories(dir);
+  req->program_path = (std::filesystem::path(dir) / "program.llama").string();
+  req->predictions_path = (std::filesystem::path(dir) / "predictions.json").string();
+  WriteFileAtomically(req->program_path, compiled.program);
+  WriteFileAtomically(req->predictions_path, compiled.predictions.dump(2) + "\n");
+}
+
 int RunRun(RunCliOptions& opt) {
   RunRequest& req = opt.request;
-  if (req.program_path.empty()) {
-    std::cerr << req.scenario_path
-              << ": error: no program: compiling the scenario's plan needs the feedback planner "
-                 "(lama compile, issue #7); pass --program FILE\n";
-    return kExitInfeasible;
-  }
+  if (req.program_path.empty()) CompileInto(&req, opt.out);
   ParseSize(opt.size, &req.render);
   req.noise = !opt.no_noise;
   req.render.progress = !opt.json;
@@ -93,8 +115,9 @@ void RegisterRun(CLI::App& app, Runner* run) {
       "program.llama, predictions.json, trace.jsonl, result.json (and frames/, video.mp4). Exit "
       "0: goal met, program finished, validation passed; 1: otherwise; 2: bad input; 3: no plan.");
   cmd->add_option("SCENARIO", opt->request.scenario_path, "scenario YAML file")->required();
-  cmd->add_option("--program", opt->request.program_path,
-                  "the LLAMA program to run (until lama compile exists, required)");
+  cmd->add_option(
+      "--program", opt->request.program_path,
+      "the LLAMA program to run (default: the scenario's plan compiled as by lama compile)");
   cmd->add_option("--predictions", opt->request.predictions_path,
                   "predictions.json of the program (docs/predictions.md)");
   cmd->add_option("--seed", opt->request.seed, "seed of every random draw (default 1)");

@@ -76,7 +76,7 @@ std::optional<Termination> TerminationFromString(const std::string& s) {
 
 const PredictedMotion* Predictions::Find(int line, int col) const {
   for (const PredictedMotion& m : motions) {
-    if (m.source.line == line && m.source.col == col) return &m;
+    if (m.source.line == line && (m.source.col == col || m.source.col == 0)) return &m;
   }
   return nullptr;
 }
@@ -98,6 +98,64 @@ bool FeatureMatches(const std::string& predicted, const std::string& observed) {
   return true;
 }
 
+namespace {
+
+// docs/predictions.md: {"lama": "predictions", "operations": [{"motions": [...]}]}.
+Predictions FromCompileFormat(const json& root, const Reader& r) {
+  Predictions out;
+  if (root.contains("program") && root.at("program").is_string()) {
+    out.program = root.at("program").get<std::string>();
+  }
+  const json& ops = r.Array(root, "(top)", "operations");
+  for (std::size_t i = 0; i < ops.size(); ++i) {
+    const std::string opath = "operations[" + std::to_string(i) + "]";
+    const json& motions = r.Array(ops[i], opath, "motions");
+    for (std::size_t j = 0; j < motions.size(); ++j) {
+      const std::string path = opath + ".motions[" + std::to_string(j) + "]";
+      const json& m = motions[j];
+      PredictedMotion pm;
+      pm.source.file = out.program;
+      pm.source.line = static_cast<int>(r.Number(m, path, "program_line"));
+      pm.source.col = 0;
+      if (m.contains("label")) pm.step = r.String(m, path, "label");
+      if (m.contains("expected_termination")) {
+        const std::string t = r.String(m, path, "expected_termination");
+        const std::optional<Termination> term = TerminationFromString(t);
+        if (!term) r.Fail(path + ".expected_termination", "expected POSITION, FORCE or TIME");
+        pm.expected.push_back(*term);
+      }
+      const std::string axis_name = m.contains("axis") ? r.String(m, path, "axis") : "X";
+      const json& contacts = r.Array(m, path, "contacts");
+      for (std::size_t k = 0; k < contacts.size(); ++k) {
+        const std::string cpath = path + ".contacts[" + std::to_string(k) + "]";
+        const json& c = contacts[k];
+        PredictedContact pc;
+        pc.a = r.String(c, cpath, "moving");
+        pc.b = r.String(c, cpath, "world");
+        const std::optional<Axis> ax = AxisFromString(axis_name);
+        if (!ax) r.Fail(path + ".axis", "unknown axis '" + axis_name + "'");
+        pc.axis = *ax;
+        const json& range = r.Array(c, cpath, "axis_range");
+        if (range.size() != 2 || !range[0].is_number() || !range[1].is_number()) {
+          r.Fail(cpath + ".axis_range", "expected [min, max]");
+        }
+        pc.min = range[0].get<double>();
+        pc.max = range[1].get<double>();
+        if (pc.min > pc.max) std::swap(pc.min, pc.max);
+        pc.desired = c.contains("role") && c.at("role") == "desired";
+        pc.ambiguous = r.Bool(c, cpath, "ambiguous", false);
+        pc.unavoidable = r.Bool(c, cpath, "unavoidable", false);
+        pc.local_ref = true;
+        pm.contacts.push_back(pc);
+      }
+      out.motions.push_back(std::move(pm));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Predictions PredictionsFromJsonText(const std::string& text, const std::string& file) {
   json root;
   try {
@@ -110,6 +168,7 @@ Predictions PredictionsFromJsonText(const std::string& text, const std::string& 
   const Reader r(file);
   Predictions out;
   if (!root.is_object()) r.Fail("(top)", "expected an object with 'program' and 'motions'");
+  if (root.contains("operations")) return FromCompileFormat(root, r);
   out.program = r.String(root, "(top)", "program");
   const json& motions = r.Array(root, "(top)", "motions");
   for (std::size_t i = 0; i < motions.size(); ++i) {

@@ -28,6 +28,9 @@ struct PredictedContact {
   bool desired = false;  // false: accidental (the program's COND raises ERROR on it)
   bool ambiguous = false;
   bool unavoidable = false;
+  // The range is in the motion's LOCAL-REF coordinates (the hand's XPOS, YPOS, ZPOS, RPOS as the
+  // program reads them), as `lama compile` writes it, rather than in robot axis coordinates.
+  bool local_ref = false;
 };
 
 struct PredictedMotion {
@@ -43,12 +46,14 @@ struct Predictions {
   std::string program;  // the program file the locations refer to
   std::vector<PredictedMotion> motions;
 
-  // The prediction for the motion at `line`:`col`, or nullptr.
+  // The prediction for the motion at `line`:`col` (a prediction with col 0 matches any column),
+  // or nullptr.
   const PredictedMotion* Find(int line, int col) const;
 };
 
-// Reads predictions.json; throws InputError naming the file, the line and column of the JSON
-// text and what was expected.
+// Reads predictions.json - the format of docs/run.md, or that of `lama compile --predictions`
+// (docs/predictions.md: "operations" with their motions, ranges in LOCAL-REF coordinates); throws
+// InputError naming the file, the line and column of the JSON text and what was expected.
 Predictions LoadPredictions(const std::string& path);
 Predictions PredictionsFromJsonText(const std::string& text, const std::string& file);
 std::string PredictionsToJsonText(const Predictions& predictions);

@@ -1,6 +1,8 @@
 #include "llama_runtime/validation.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace lama {
 namespace {
@@ -8,6 +10,34 @@ namespace {
 bool PairMatches(const PredictedContact& p, const ObservedContact& o) {
   return (FeatureMatches(p.a, o.a) && FeatureMatches(p.b, o.b)) ||
          (FeatureMatches(p.a, o.b) && FeatureMatches(p.b, o.a));
+}
+
+// The value of `axis` in the motion's LOCAL-REF, from true robot axis values: LOCAL-REF's axes
+// are T's axes permuted and signed ("(-X -Y +Z)"), its origin a point of T.
+double LocalValue(const llama::MotionRecord& rec, const AxisValues& axes, Axis axis) {
+  const std::string& s = rec.local_ref_axes;
+  std::vector<std::pair<int, int>> map;  // local axis i -> (sign, T axis index)
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    if (s[i] != '+' && s[i] != '-') continue;
+    const char c = s[i + 1];
+    const int t = c == 'X' ? 0 : c == 'Y' ? 1 : c == 'Z' ? 2 : -1;
+    if (t >= 0) map.emplace_back(s[i] == '+' ? 1 : -1, t);
+  }
+  const Axis t_axes[3] = {Axis::kX, Axis::kY, Axis::kZ};
+  if (map.size() != 3) return axes[static_cast<std::size_t>(axis)];
+  if (axis == Axis::kX || axis == Axis::kY || axis == Axis::kZ) {
+    const int i = axis == Axis::kX ? 0 : axis == Axis::kY ? 1 : 2;
+    const auto [sign, t] = map[static_cast<std::size_t>(i)];
+    return sign * (axes[static_cast<std::size_t>(t_axes[t])] - rec.local_ref_origin[t]);
+  }
+  if (axis == Axis::kRZ) {
+    // The turn of LOCAL-REF's x about T's z.
+    const auto [sign, t] = map[0];
+    const double kPi = 3.14159265358979323846;
+    const double yaw = t == 0 ? (sign > 0 ? 0.0 : kPi) : (sign > 0 ? kPi / 2 : -kPi / 2);
+    return std::remainder(axes[static_cast<std::size_t>(Axis::kRZ)] - yaw, 2 * kPi);
+  }
+  return axes[static_cast<std::size_t>(axis)];
 }
 
 }  // namespace
@@ -45,7 +75,8 @@ ValidationReport Validate(const Predictions& predictions,
         for (std::size_t k = 0; k < pm->contacts.size(); ++k) {
           const PredictedContact& p = pm->contacts[k];
           if (!PairMatches(p, o)) continue;
-          const double value = o.axes_at_first[static_cast<std::size_t>(p.axis)];
+          const double value = p.local_ref ? LocalValue(rec, o.axes_at_first, p.axis)
+                                           : o.axes_at_first[static_cast<std::size_t>(p.axis)];
           v.axis_value = value;
           if (value < p.min - tolerance || value > p.max + tolerance) continue;
           v.prediction = static_cast<int>(k);

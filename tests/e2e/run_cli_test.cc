@@ -178,8 +178,21 @@ TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(fs::path(out) / "result.json"));
-  // No program and nothing to compile it from.
-  EXPECT_EQ(RunLama({"run", kScenario}).exit_code, 3);
+}
+
+TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
+  const std::string out = OutDir("compiled");
+  CliResult r = RunLama({"run", kScenario, "--out", out, "--json"});
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  for (const char* f : {"program.llama", "predictions.json", "trace.jsonl", "result.json"}) {
+    EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
+  }
+  const json j = ReadJson(out + "/result.json");
+  EXPECT_GT(j.at("contacts").at("predicted").get<int>(), 0);
+  // Each executed motion the compiler generated carries its prediction.
+  int predicted = 0;
+  for (const json& m : j.at("motions")) predicted += m.at("predicted").is_null() ? 0 : 1;
+  EXPECT_GT(predicted, 0);
 }
 
 }  // namespace
