@@ -27,3 +27,7 @@ add_executable(run_bench run_bench.cc)
 target_link_libraries(run_bench PRIVATE lama_run_pipeline benchmark::benchmark)
 target_include_directories(run_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(run_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Monte-Carlo trials per second per core and the speed-up from one core to two (issue #10).
+add_executable(montecarlo_bench montecarlo_bench.cc)
+target_link_libraries(montecarlo_bench PRIVATE lama_montecarlo)
+target_compile_definitions(montecarlo_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

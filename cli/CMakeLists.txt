@@ -28,3 +28,6 @@ lama_library(lama_run_pipeline SOURCES run_pipeline.cc
 target_link_libraries(lama_run_pipeline PUBLIC lama_cli_lib)
 lama_library(lama_cli_run SOURCES cmd_run.cc DEPS lama_run_pipeline CLI11::CLI11)
 target_link_libraries(lama PRIVATE lama_cli_run)
+# lama montecarlo and lama merge (issue #10): Monte-Carlo studies on the run pipeline.
+lama_library(lama_cli_montecarlo SOURCES cmd_montecarlo.cc DEPS lama_montecarlo CLI11::CLI11)
+target_link_libraries(lama PRIVATE lama_cli_montecarlo)

@@ -15,5 +15,7 @@ void RegisterExec(CLI::App& app, Runner* run);
 void RegisterPhysicsCheck(CLI::App& app, Runner* run);
 void RegisterWhere(CLI::App& app, Runner* run);
 void RegisterRun(CLI::App& app, Runner* run);
+void RegisterMonteCarlo(CLI::App& app, Runner* run);
+void RegisterMerge(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   RegisterPhysicsCheck(app, &run);
   RegisterWhere(app, &run);
   RegisterRun(app, &run);
+  RegisterMonteCarlo(app, &run);
+  RegisterMerge(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -440,7 +440,9 @@ void InjectFault(const std::string& fault, SimulationOptions* options) {
 
 RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Scenario scenario = LoadScenario(req.scenario_path);
+  const std::shared_ptr<const Scenario> loaded =
+      req.scenario ? req.scenario : std::make_shared<const Scenario>(LoadScenario(req.scenario_path));
+  const Scenario& scenario = *loaded;
   llama::ParameterTable params = llama::ParameterTable::FromRobot(scenario.robot);
   for (const std::string& p : req.params) params.SetFromAssignment(p, SourceLocation{"--param"});
 
@@ -448,6 +450,7 @@ RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
   sim.seed = req.seed;
   sim.noise = req.noise;
   for (const std::string& f : req.faults) InjectFault(f, &sim);
+  if (req.configure_simulation) req.configure_simulation(&sim);
 
   Predictions predictions;
   if (!req.predictions_path.empty()) predictions = LoadPredictions(req.predictions_path);

@@ -10,6 +10,8 @@
 // Faults (InjectFault) are invisible to the program: they change the simulated world only.
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -46,6 +48,12 @@ struct RunRequest {
   std::vector<std::string> params;   // NAME=VALUE, as --param
   double contact_tolerance = 0.002;  // in/rad added to predicted contact ranges
   RenderRequest render;
+  // For lama montecarlo (issue #10). `scenario`: an already loaded scenario (a trial's true world,
+  // perhaps changed from the file's) used instead of loading `scenario_path`, which then only
+  // names it in result.json. `configure_simulation`: called on the simulation options after the
+  // seed, noise and faults are set.
+  std::shared_ptr<const Scenario> scenario;
+  std::function<void(SimulationOptions*)> configure_simulation;
 };
 
 struct RunOutcome {

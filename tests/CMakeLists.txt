@@ -103,3 +103,16 @@ lama_test(e2e_rod_on_pin_study_full_test LABEL slow
   SOURCES e2e/rod_on_pin_study_full_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_rod_on_pin_study_full_test lama)
+# Monte-Carlo studies (issue #10). The study reproducing the thesis's claim takes about 30 s on two
+# cores: its label matches both -L montecarlo and -LE slow.
+lama_test(montecarlo_test LABEL montecarlo
+  SOURCES montecarlo/montecarlo_test.cc
+  DEPS lama_montecarlo)
+lama_test(montecarlo_cli_test LABEL montecarlo
+  SOURCES montecarlo/montecarlo_cli_test.cc
+  DEPS lama_cli_runner lama_montecarlo nlohmann_json::nlohmann_json)
+add_dependencies(montecarlo_cli_test lama)
+lama_test(montecarlo_study_test LABEL slow_montecarlo
+  SOURCES montecarlo/force_vs_position_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(montecarlo_study_test lama)

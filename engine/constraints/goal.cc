@@ -114,7 +114,33 @@ GoalResult FitsIn(const sexpr::Node& form, const sexpr::Node& peg_ref, const sex
   return r;
 }
 
+void CollectFits(const sexpr::Node& form, const SceneModel& scene, std::vector<GoalFit>* out) {
+  const std::string_view head = form.Head();
+  if (head == "FITS-IN" && form.size() == 3) {
+    const ObjectRef peg_obj = Resolve(form[1], scene);
+    const ObjectRef hole_obj = Resolve(form[2], scene);
+    const Component* peg = FitComponent(scene, peg_obj, false);
+    const Component* hole = FitComponent(scene, hole_obj, true);
+    if (peg == nullptr || hole == nullptr) return;
+    const auto index = [&](const ObjectRef& o, const Component* c) {
+      return static_cast<int>(c - scene.part(o.part).components.data());
+    };
+    out->push_back(
+        GoalFit{peg_obj.part, index(peg_obj, peg), hole_obj.part, index(hole_obj, hole)});
+    return;
+  }
+  if (head == "AND" || head == "OR" || head == "NOT" || head == "PARTLY") {
+    for (std::size_t i = 1; i < form.size(); ++i) CollectFits(form[i], scene, out);
+  }
+}
+
 }  // namespace
+
+std::vector<GoalFit> GoalFits(const std::vector<sexpr::Node>& goals, const SceneModel& scene) {
+  std::vector<GoalFit> out;
+  for (const sexpr::Node& g : goals) CollectFits(g, scene, &out);
+  return out;
+}
 
 GoalResult EvaluateGoal(const sexpr::Node& form, const SceneModel& scene,
                         const std::vector<RigidTransform>& X_TP, const GoalTolerance& tol) {

@@ -40,4 +40,17 @@ GoalResult EvaluateGoal(const sexpr::Node& constraint, const SceneModel& scene,
 GoalResult EvaluateGoals(const std::vector<sexpr::Node>& goals, const SceneModel& scene,
                          const std::vector<RigidTransform>& X_TP, const GoalTolerance& tol = {});
 
+// The peg and the hole of a fit (scene part and component indices): the first cylinder and
+// cylinder-hole of FITS-IN's two objects, as EvaluateGoal takes them.
+struct GoalFit {
+  int peg_part = -1;
+  int peg_component = -1;
+  int hole_part = -1;
+  int hole_component = -1;
+};
+
+// Every FITS-IN of the goals (also inside PARTLY, AND, OR, NOT), in order; for changing a fit's
+// clearance (lama montecarlo, issue #10). Throws InputError for references it cannot resolve.
+std::vector<GoalFit> GoalFits(const std::vector<sexpr::Node>& goals, const SceneModel& scene);
+
 }  // namespace lama

@@ -1,0 +1,152 @@
+// lama montecarlo [SCENARIO] [--program FILE] [--study FILE] [--trials N] [--seed S] [--jobs J]
+// [--out DIR] [--vary NAME=DIST ...] [--shard K/N] [--json]: Monte-Carlo error studies (issue #10),
+// montecarlo/runner.h; docs/montecarlo.md.
+//
+// lama merge DIR... --out DIR: the shards of a run combined into the files a single run writes.
+//
+// Exit codes: 0 every trial of the shard is recorded (whatever their success); 1 a worker stopped
+// (the finished trials are kept: rerun to resume); 2 bad input; 3 an arm has no program.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "engine/common/error.h"
+#include "engine/model/loader.h"
+#include "montecarlo/export.h"
+#include "montecarlo/runner.h"
+
+namespace lama::cli {
+namespace {
+
+namespace mc = lama::montecarlo;
+
+struct MonteCarloCliOptions {
+  std::string scenario;
+  std::string program;
+  std::string predictions;
+  std::string study;
+  int trials = 100;
+  std::uint64_t seed = 1;
+  std::vector<std::string> vary;
+  std::string shard;
+  mc::RunOptions run;
+  bool json = false;
+  CLI::Option* trials_opt = nullptr;
+  CLI::Option* seed_opt = nullptr;
+};
+
+mc::Study MakeStudy(const MonteCarloCliOptions& opt) {
+  mc::Study s;
+  if (!opt.study.empty()) {
+    if (!opt.scenario.empty()) {
+      throw InputError(SourceLocation{opt.scenario},
+                       "give either SCENARIO or --study (the study names its scenario)");
+    }
+    s = mc::LoadStudy(opt.study);
+  } else {
+    if (opt.scenario.empty()) {
+      throw InputError(SourceLocation{"lama montecarlo"}, "expected SCENARIO or --study FILE");
+    }
+    s.scenario_path = opt.scenario;
+    s.scenario = std::make_shared<const Scenario>(LoadScenario(opt.scenario));
+    s.name = s.scenario->name;
+    s.trials = opt.trials;
+  }
+  if (s.arms.empty()) {
+    s.arms.push_back(mc::Arm{
+        opt.program.empty() ? "compiled" : std::filesystem::path(opt.program).stem().string(), "",
+        ""});
+  }
+  for (mc::Arm& arm : s.arms) {
+    if (arm.program_path.empty()) {
+      arm.program_path = opt.program;
+      arm.predictions_path = opt.predictions;
+    }
+  }
+  if (opt.trials_opt->count() > 0) s.trials = opt.trials;
+  if (opt.seed_opt->count() > 0) s.seed = opt.seed;
+  if (s.trials < 1) throw InputError(SourceLocation{"--trials"}, "expected at least 1 trial");
+  for (const std::string& v : opt.vary) mc::AddVary(&s, v);
+  return s;
+}
+
+int RunMonteCarlo(MonteCarloCliOptions& opt) {
+  const mc::Study study = MakeStudy(opt);
+  if (!opt.shard.empty()) opt.run.shard = mc::ParseShard(opt.shard);
+  if (opt.run.jobs < 0) throw InputError(SourceLocation{"--jobs"}, "expected a number >= 0");
+  opt.run.progress = !opt.json;
+  mc::GivenPrograms programs;
+  const mc::RunReport r = mc::RunStudy(study, programs, opt.run);
+  if (opt.json) {
+    std::cout << r.summary.dump(2) << "\n";
+  } else {
+    std::cout << mc::SummaryText(r.summary);
+    std::cout << fmt::format("{} trials run now ({} recorded before) with {} job{} in {:.1f} s; "
+                             "results in {}/\n",
+                             r.ran, r.already, r.jobs, r.jobs == 1 ? "" : "s", r.elapsed_s,
+                             opt.run.out_dir);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterMonteCarlo(CLI::App& app, Runner* run) {
+  auto opt = std::make_shared<MonteCarloCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "montecarlo",
+      "Monte-Carlo error study: N seeded trials of `lama run` under sampled errors (--vary) or a "
+      "study file's grid and arms, in parallel worker processes, recorded durably in DIR/"
+      "trials.db (a killed run resumes when started again); writes DIR/trials.csv, summary.json "
+      "(success rate with its Wilson 95% interval, failures by statement, contact precision and "
+      "recall) and report.html. Exit 0: all trials recorded; 1: a worker stopped; 2: bad input; "
+      "3: no program.");
+  cmd->add_option("SCENARIO", opt->scenario, "scenario YAML file (or --study)");
+  cmd->add_option("--program", opt->program,
+                  "the LLAMA program of every trial (of the study's arms that name none); "
+                  "required until lama compile exists");
+  cmd->add_option("--predictions", opt->predictions, "predictions.json of the program");
+  cmd->add_option("--study", opt->study, "a study file: grid and arms (docs/montecarlo.md)");
+  opt->trials_opt =
+      cmd->add_option("--trials", opt->trials, "trials (per arm and grid cell; default 100)");
+  opt->seed_opt = cmd->add_option("--seed", opt->seed, "the run's seed (default 1)");
+  cmd->add_option("--jobs", opt->run.jobs, "worker processes (default: every core)");
+  cmd->add_option("--out", opt->run.out_dir, "output directory (default montecarlo_out)");
+  cmd->add_option("--vary", opt->vary,
+                  "NAME=DIST with DIST fixed(V), uniform(LO,HI) or normal(MEAN,SD); NAME one of " +
+                      mc::KnownParameterNames() + "; repeatable");
+  cmd->add_option("--shard", opt->shard,
+                  "run only the trials with index mod N = K (0 <= K < N); combine with lama merge");
+  cmd->add_flag("--json", opt->json, "print summary.json instead of the text summary");
+  cmd->callback([run, opt] { *run = [opt] { return RunMonteCarlo(*opt); }; });
+}
+
+void RegisterMerge(CLI::App& app, Runner* run) {
+  struct MergeOptions {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool json = false;
+  };
+  auto opt = std::make_shared<MergeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "merge",
+      "Combine the output directories of the shards of one lama montecarlo run (--shard K/N) "
+      "into OUT/trials.db, trials.csv, summary.json and report.html, as a single run writes "
+      "them. Exit 2 when the directories are of different runs or trials are missing.");
+  cmd->add_option("DIR", opt->dirs, "the shards' output directories")->required();
+  cmd->add_option("--out", opt->out, "where to write the merged run")->required();
+  cmd->add_flag("--json", opt->json, "print summary.json instead of the text summary");
+  cmd->callback([run, opt] {
+    *run = [opt] {
+      const nlohmann::json summary = mc::MergeRuns(opt->dirs, opt->out);
+      std::cout << (opt->json ? summary.dump(2) + "\n" : mc::SummaryText(summary));
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace lama::cli
