@@ -246,7 +246,7 @@ TEST(MonteCarloCli, BadInputIsExit2WithAMessage) {
   };
   CliResult r = run({"--vary", "stiffness=fixed(1)"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--vary: unknown parameter 'stiffness'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--vary: error: unknown parameter 'stiffness'"), std::string::npos) << r.err;
   r = run({"--vary", "clearance=normal(0.001)"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("normal takes 2 numbers"), std::string::npos) << r.err;

@@ -216,7 +216,7 @@ TEST(StudyFile, ErrorsNameTheFileLineAndColumn) {
   };
   expect_error("vary:\n  stiffnes: fixed(1)\n", "4:3", "unknown parameter");
   expect_error("vary:\n  grip: normal(1, x)\n", "4:9", "not a number");
-  expect_error("grid:\n  clearance: [0.001, -1]\n", "4:24", "outside");
+  expect_error("grid:\n  clearance: [0.001, -1]\n", "4:22", "outside");
   expect_error("arms:\n  - {name: a, program: nowhere.llama}\n", "4:24", "no such file");
   expect_error("trials: 0\n", "3:9", "");
   expect_error("colour: red\n", "3:1", "colour");
@@ -260,10 +260,10 @@ TEST(TrialStore, RecordsResumesAndRefusesAnotherRun) {
 }
 
 TEST(Export, CsvAndSummary) {
-  const nlohmann::json study = nlohmann::json::parse(R"({"name": "t", "scenario": {"file": "s"},
+  const nlohmann::json study = nlohmann::json::parse(R"j({"name": "t", "scenario": {"file": "s"},
       "seed": "1", "trials": 2, "grid": [{"name": "clearance", "unit": "in", "values": [0.001]}],
       "vary": [["grip", "uniform(0.5, 1)", "x"]],
-      "arms": [{"name": "a", "program": "p"}, {"name": "b", "program": "q"}]})");
+      "arms": [{"name": "a", "program": "p"}, {"name": "b", "program": "q"}]})j");
   std::vector<TrialRecord> trials(4);
   for (int i = 0; i < 4; ++i) {
     trials[i].trial = i;
@@ -283,7 +283,7 @@ TEST(Export, CsvAndSummary) {
             "location,termination,predicted,observed,matched,unexpected,missed,sim_time_s,"
             "message");
   EXPECT_NE(csv.find("0,a,0,0,0,0.001,0.5,1,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\"(ERROR \"\"x, \"\"\"\"y\"\"\"\"\"\"\")\",q:9:3"), std::string::npos)
+  EXPECT_NE(csv.find("\"(ERROR \"\"x, \"\"\"\"y\"\"\"\"\"\")\",q:9:3"), std::string::npos)
       << csv;
   const nlohmann::json s = Summary(study, trials, {{"", 2, 4, 2.0}}, 4);
   EXPECT_EQ(s["trials"], 4);
