@@ -86,15 +86,18 @@ TrialWorld MakeTrialWorld(const std::shared_ptr<const Scenario>& base,
     } else if (name == "force-bias") {
       scenario().robot.sensor.force_bias_n = v;
     } else if (name == "clearance") {
+      // The hole grows or shrinks around the peg, not the peg inside the hole: a peg held in the
+      // vise stays clamped (the vise's opening is the peg's diameter, scenes/rod_over_pin.yaml).
       Scenario& s = scenario();
       for (const GoalFit& fit : GoalFits(s.goal, s.scene)) {
-        const double hole = s.scene.part(fit.hole_part).component(fit.hole_component).primitive.radius;
-        Part& peg = s.scene.parts[static_cast<std::size_t>(fit.peg_part)];
-        peg.components[static_cast<std::size_t>(fit.peg_component)].primitive.radius = hole - v;
-        if (hole - v <= 0) {
+        const double peg = s.scene.part(fit.peg_part).component(fit.peg_component).primitive.radius;
+        Part& host = s.scene.parts[static_cast<std::size_t>(fit.hole_part)];
+        Primitive& hole = host.components[static_cast<std::size_t>(fit.hole_component)].primitive;
+        hole.radius = peg + v;
+        if (const std::string bad = hole.Validate(); !bad.empty()) {
           throw InputError(SourceLocation{"--vary"},
-                           fmt::format("clearance {} in leaves no peg in a hole of radius {} in",
-                                       v, hole));
+                           fmt::format("clearance {} in: the hole of radius {} in: {}", v,
+                                       hole.radius, bad));
         }
       }
     } else if (name == "friction") {

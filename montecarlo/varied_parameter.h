@@ -7,8 +7,8 @@
 //                         says 0.005, thesis I.1)
 //   force-noise     N     standard deviation of the wrist's force noise
 //   force-bias      N     bound of the wrist's per-run force bias
-//   clearance       in    radial clearance of every FITS-IN of the goal: the peg's radius becomes
-//                         the hole's less this (geometry: a planner must re-plan for it)
+//   clearance       in    radial clearance of every FITS-IN of the goal: the hole's radius becomes
+//                         the peg's plus this (geometry: a planner must re-plan for it)
 //   friction        x     factor on every friction coefficient
 //   grip            x     factor on the hand's grip force
 //   placement       x     factor on every placement's declared uncertainty (the true initial poses

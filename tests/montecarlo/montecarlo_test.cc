@@ -170,7 +170,9 @@ TEST(TrialWorld, ClearanceAccuracyNoiseAndPlacementChangeTheWorldOnly) {
                                              {"friction", 0.5},
                                              {"offset.piston-rod.y", 0.01}});
   ASSERT_NE(w.scenario, base);
-  EXPECT_NEAR(hole - radius(*w.scenario, fits[0].peg_part, fits[0].peg_component), 0.002, 1e-12);
+  const double peg = radius(*base, fits[0].peg_part, fits[0].peg_component);
+  EXPECT_EQ(radius(*w.scenario, fits[0].peg_part, fits[0].peg_component), peg);  // still clamped
+  EXPECT_NEAR(radius(*w.scenario, fits[0].hole_part, fits[0].hole_component) - peg, 0.002, 1e-12);
   EXPECT_EQ(w.scenario->robot.axis(Axis::kX).accuracy, 0.001);
   EXPECT_EQ(w.scenario->robot.axis(Axis::kZ).accuracy, 0.001);
   EXPECT_EQ(w.scenario->robot.axis(Axis::kRZ).accuracy, base->robot.axis(Axis::kRZ).accuracy);
