@@ -85,10 +85,10 @@ int RunMonteCarlo(MonteCarloCliOptions& opt) {
     std::cout << r.summary.dump(2) << "\n";
   } else {
     std::cout << mc::SummaryText(r.summary);
-    std::cout << fmt::format("{} trials run now ({} recorded before) with {} job{} in {:.1f} s; "
-                             "results in {}/\n",
-                             r.ran, r.already, r.jobs, r.jobs == 1 ? "" : "s", r.elapsed_s,
-                             opt.run.out_dir);
+    std::cout << fmt::format(
+        "{} trials run now ({} recorded before) with {} job{} in {:.1f} s; "
+        "results in {}/\n",
+        r.ran, r.already, r.jobs, r.jobs == 1 ? "" : "s", r.elapsed_s, opt.run.out_dir);
   }
   return kExitOk;
 }

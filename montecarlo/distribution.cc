@@ -65,8 +65,8 @@ Distribution ParseDistribution(const std::string& text, const Interval& domain,
     std::string inner = t.substr(open + 1, t.size() - open - 2);
     for (std::size_t start = 0;;) {
       const std::size_t comma = inner.find(',', start);
-      args.push_back(inner.substr(start, comma == std::string::npos ? std::string::npos
-                                                                    : comma - start));
+      args.push_back(
+          inner.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
       if (comma == std::string::npos) break;
       start = comma + 1;
     }
@@ -76,8 +76,8 @@ Distribution ParseDistribution(const std::string& text, const Interval& domain,
                                   "' (fixed(V), uniform(LO, HI), normal(MEAN, SD))");
     }
     if (args.size() != want) {
-      throw InputError(where, fmt::format("'{}': {} takes {} number{}", t, kind, want,
-                                          want == 1 ? "" : "s"));
+      throw InputError(
+          where, fmt::format("'{}': {} takes {} number{}", t, kind, want, want == 1 ? "" : "s"));
     }
     d.kind = kind == "fixed"     ? Distribution::Kind::kFixed
              : kind == "uniform" ? Distribution::Kind::kUniform
@@ -119,7 +119,8 @@ double Sample(const Distribution& d, const Interval& domain, std::uint64_t seed,
 }
 
 std::uint64_t TrialSeed(std::uint64_t run_seed, std::int64_t index) {
-  return Finalize(Finalize(run_seed) + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index + 1));
+  return Finalize(Finalize(run_seed) +
+                  0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(index + 1));
 }
 
 }  // namespace lama::montecarlo

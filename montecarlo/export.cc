@@ -9,6 +9,7 @@
 #include <set>
 
 #include "engine/common/atomic_file.h"
+#include "renders/report.h"
 
 namespace lama::montecarlo {
 namespace {
@@ -22,19 +23,7 @@ std::string CsvField(const std::string& s) {
   return out + "\"";
 }
 
-std::string Html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string Html(const std::string& s) { return render::Escape(s); }
 
 std::vector<std::string> ParameterNames(const json& study) {
   std::vector<std::string> names;
@@ -117,13 +106,15 @@ std::string PlotSvg(const json& study, const std::vector<TrialRecord>& trials,
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" "
       "font-family=\"sans-serif\" font-size=\"11\">\n",
       W, H);
-  s += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
-                   "stroke=\"#888\"/>\n",
-                   left, top, W - left - right, H - top - bottom);
+  s += fmt::format(
+      "<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" "
+      "stroke=\"#888\"/>\n",
+      left, top, W - left - right, H - top - bottom);
   for (double y : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    s += fmt::format("<line x1=\"{}\" x2=\"{}\" y1=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#ddd\"/>"
-                     "<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:.0f}%</text>\n",
-                     left, W - right, Y(y), Y(y), left - 4, Y(y) + 4, 100 * y);
+    s += fmt::format(
+        "<line x1=\"{}\" x2=\"{}\" y1=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"#ddd\"/>"
+        "<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{:.0f}%</text>\n",
+        left, W - right, Y(y), Y(y), left - 4, Y(y) + 4, 100 * y);
   }
   for (int i = 0; i <= 4; ++i) {
     const double x = lo + pad + (hi - lo - 2 * pad) * i / 4.0;
@@ -149,8 +140,8 @@ std::string PlotSvg(const json& study, const std::vector<TrialRecord>& trials,
           chi);
       path += fmt::format("{}{:.1f},{:.1f}", path.empty() ? "M" : " L", px, Y(rate));
     }
-    s += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.5\"/>\n",
-                     path, color);
+    s += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.5\"/>\n", path,
+                     color);
     s += fmt::format("<text x=\"{}\" y=\"{}\" fill=\"{}\">&#9679; {}</text>\n", left + 8,
                      top + 14 + 14 * k, color, Html(series[k].first));
   }
@@ -174,8 +165,9 @@ std::string TrialsCsv(const json& study, const std::vector<TrialRecord>& trials)
   const std::vector<std::string> names = ParameterNames(study);
   std::string out = "trial,arm,cell,replicate,seed";
   for (const std::string& n : names) out += "," + n;
-  out += ",success,goal_met,failing_statement,location,termination,predicted,observed,matched,"
-         "unexpected,missed,sim_time_s,message\n";
+  out +=
+      ",success,goal_met,failing_statement,location,termination,predicted,observed,matched,"
+      "unexpected,missed,sim_time_s,message\n";
   for (const TrialRecord& r : trials) {
     out += fmt::format("{},{},{},{},{}", r.trial, CsvField(r.arm), r.cell, r.replicate, r.seed);
     for (const std::string& n : names) out += fmt::format(",{}", Value(r, n));
@@ -222,8 +214,8 @@ json Summary(const json& study, const std::vector<TrialRecord>& trials,
   const json rate = Rate(successes, n);
   for (const char* k : {"trials", "successes", "success_rate", "ci95"}) s[k] = rate[k];
   s["goal_met"] = goal_met;
-  std::vector<std::pair<std::pair<std::string, std::string>, std::int64_t>> sorted(
-      failures.begin(), failures.end());
+  std::vector<std::pair<std::pair<std::string, std::string>, std::int64_t>> sorted(failures.begin(),
+                                                                                   failures.end());
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const auto& a, const auto& b) { return a.second > b.second; });
   json f = json::array();
@@ -241,8 +233,8 @@ json Summary(const json& study, const std::vector<TrialRecord>& trials,
       {"unexpected", unexpected},
       {"missed", missed},
       {"precision", observed > 0 ? json(static_cast<double>(matched) / observed) : json()},
-      {"recall", matched + missed > 0 ? json(static_cast<double>(matched) / (matched + missed))
-                                      : json()}};
+      {"recall",
+       matched + missed > 0 ? json(static_cast<double>(matched) / (matched + missed)) : json()}};
   s["sim_time_s"] = sim;
   json arms = json::array();
   for (const json& a : study.at("arms")) {
@@ -309,8 +301,10 @@ std::string ReportHtml(const json& study, const std::vector<TrialRecord>& trials
   const auto rate = [](const json& r) {
     return r.is_null() ? std::string("-") : fmt::format("{:.1f}%", 100 * r.get<double>());
   };
-  h += "<h1>Monte-Carlo study: " + Html(summary.at("study").get<std::string>()) + "</h1>\n<table>\n";
-  h += "<tr><th>scenario</th><td>" + Html(summary.at("scenario").get<std::string>()) + "</td></tr>\n";
+  h +=
+      "<h1>Monte-Carlo study: " + Html(summary.at("study").get<std::string>()) + "</h1>\n<table>\n";
+  h += "<tr><th>scenario</th><td>" + Html(summary.at("scenario").get<std::string>()) +
+       "</td></tr>\n";
   h += "<tr><th>seed</th><td>" + Html(summary.at("seed").get<std::string>()) + "</td></tr>\n";
   h += fmt::format("<tr><th>trials</th><td>{} of {}</td></tr>\n", summary.at("trials").dump(),
                    summary.at("expected_trials").dump());
@@ -333,8 +327,8 @@ std::string ReportHtml(const json& study, const std::vector<TrialRecord>& trials
        "<th>success</th><th>95% interval</th></tr>\n";
   for (const json& a : summary.at("arms")) {
     h += fmt::format("<tr><th>{}</th><td>all</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                     Html(a.at("name").get<std::string>()), a.at("trials").dump(), rate(a.at("success_rate")),
-                     ci(a.at("ci95")));
+                     Html(a.at("name").get<std::string>()), a.at("trials").dump(),
+                     rate(a.at("success_rate")), ci(a.at("ci95")));
     for (const json& cell : a.at("cells")) {
       if (cell.at("values").empty()) continue;
       h += fmt::format("<tr><td></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
@@ -356,7 +350,8 @@ std::string ReportHtml(const json& study, const std::vector<TrialRecord>& trials
        "<th>trials</th></tr>\n";
   for (const json& f : summary.at("failures")) {
     h += fmt::format("<tr><td>{}</td><td><code>{}</code></td><td>{}</td></tr>\n",
-                     Html(f.at("location").get<std::string>()), Html(f.at("statement").get<std::string>()), f.at("count").dump());
+                     Html(f.at("location").get<std::string>()),
+                     Html(f.at("statement").get<std::string>()), f.at("count").dump());
   }
   h += "</table>\n<p>Per-trial results: <a href=\"trials.csv\">trials.csv</a>; all of them in "
        "trials.db (SQLite).</p>\n</body></html>\n";
@@ -400,8 +395,7 @@ json ExportResults(const TrialStore& store, std::int64_t expected, const std::st
   namespace fs = std::filesystem;
   WriteFileAtomically((fs::path(dir) / "trials.csv").string(), TrialsCsv(study, trials));
   WriteFileAtomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
-  WriteFileAtomically((fs::path(dir) / "report.html").string(),
-                      ReportHtml(study, trials, summary));
+  WriteFileAtomically((fs::path(dir) / "report.html").string(), ReportHtml(study, trials, summary));
   return summary;
 }
 

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
   if (out.empty()) {
     if (rank == 0) std::cerr << "lama_mpi: --out DIR is required\n";
   } else {
-    const std::string dir = (std::filesystem::path(out) / ("shard_" + std::to_string(rank))).string();
+    const std::string dir =
+        (std::filesystem::path(out) / ("shard_" + std::to_string(rank))).string();
     args.insert(args.end(), {"--shard", std::to_string(rank) + "/" + std::to_string(size), "--out",
                              dir, "--json"});
     code = RunShard(args);

@@ -204,9 +204,7 @@ TrialRecord RunTrial(const Study& study, const TrialSpec& spec, const TrialProgr
   return RunTrialIn(study, spec, world, program);
 }
 
-std::string Shard::ToString() const {
-  return count == 1 ? "" : fmt::format("{}/{}", index, count);
-}
+std::string Shard::ToString() const { return count == 1 ? "" : fmt::format("{}/{}", index, count); }
 
 Shard ParseShard(const std::string& text) {
   const SourceLocation where{"--shard"};
@@ -344,7 +342,8 @@ RunReport RunStudy(const Study& study, ProgramSource& source, const RunOptions& 
   TrialStore store = TrialStore::Open(StorePath(options.out_dir), fingerprint, shard);
   report.ran = store.Count() - report.already;
   report.elapsed_s = Seconds(t0);
-  if (report.ran > 0) store.AddSession(SessionRecord{shard, report.jobs, report.ran, report.elapsed_s});
+  if (report.ran > 0)
+    store.AddSession(SessionRecord{shard, report.jobs, report.ran, report.elapsed_s});
   if (progress) {
     progress->Finish(fmt::format("{} trials in {:.1f} s with {} job{}", report.ran,
                                  report.elapsed_s, report.jobs, report.jobs == 1 ? "" : "s"));
@@ -372,9 +371,9 @@ nlohmann::json MergeRuns(const std::vector<std::string>& dirs, const std::string
     const Shard shard = store.shard().empty() ? Shard{} : ParseShard(store.shard());
     if (count == 0) count = shard.count;
     if (shard.count != count) {
-      throw InputError(SourceLocation{StorePath(dir)},
-                       fmt::format("is shard {} but the others are of {} shards", store.shard(),
-                                   count));
+      throw InputError(
+          SourceLocation{StorePath(dir)},
+          fmt::format("is shard {} but the others are of {} shards", store.shard(), count));
     }
     if (!shards.insert(store.shard()).second && count > 1) {
       throw InputError(SourceLocation{StorePath(dir)},

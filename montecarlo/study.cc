@@ -82,8 +82,7 @@ TrialSpec MakeTrial(const Study& study, std::int64_t index) {
     t.values.emplace_back(study.grid[i].spec.name, grid_values[i]);
   }
   for (const VariedParameter& v : study.vary) {
-    t.values.emplace_back(v.spec.name,
-                          Sample(v.distribution, v.spec.domain, t.seed, v.spec.name));
+    t.values.emplace_back(v.spec.name, Sample(v.distribution, v.spec.domain, t.seed, v.spec.name));
   }
   return t;
 }
@@ -100,8 +99,8 @@ void AddVary(Study* study, const std::string& assignment) {
   v.loc = where;
   for (const GridAxis& g : study->grid) {
     if (g.spec.name == v.spec.name) {
-      throw InputError(where, v.spec.name + " is already a grid axis of the study (" +
-                                  g.loc.ToString() + ")");
+      throw InputError(
+          where, v.spec.name + " is already a grid axis of the study (" + g.loc.ToString() + ")");
     }
   }
   for (VariedParameter& existing : study->vary) {
@@ -125,7 +124,7 @@ Study LoadStudy(const std::string& path) {
   Study s;
   s.file = path;
   s.name = yaml::Optional(root, "name") ? yaml::GetString(doc, root["name"], "name")
-                                         : fs::path(path).stem().string();
+                                        : fs::path(path).stem().string();
   s.scenario_path =
       doc.Resolve(yaml::GetString(doc, yaml::Required(doc, root, "scenario", "study"), "scenario"))
           .lexically_normal()
@@ -153,8 +152,8 @@ Study LoadStudy(const std::string& path) {
       for (const YAML::Node& v : kv.second) {
         const double value = yaml::GetNumber(doc, v, g.spec.name);
         if (!g.spec.domain.Contains(value)) {
-          doc.Fail(v, fmt::format("grid: {}: {} is outside the parameter's domain", g.spec.name,
-                                  value));
+          doc.Fail(
+              v, fmt::format("grid: {}: {} is outside the parameter's domain", g.spec.name, value));
         }
         g.values.push_back(value);
       }
@@ -219,10 +218,12 @@ std::string Fingerprint(const Study& s) {
   j["seed"] = std::to_string(s.seed);
   j["trials"] = s.trials;
   nlohmann::json vary = nlohmann::json::array();
-  for (const VariedParameter& v : s.vary) vary.push_back({v.spec.name, v.distribution.ToString(), v.spec.unit});
+  for (const VariedParameter& v : s.vary)
+    vary.push_back({v.spec.name, v.distribution.ToString(), v.spec.unit});
   j["vary"] = vary;
   nlohmann::json grid = nlohmann::json::array();
-  for (const GridAxis& g : s.grid) grid.push_back({{"name", g.spec.name}, {"unit", g.spec.unit}, {"values", g.values}});
+  for (const GridAxis& g : s.grid)
+    grid.push_back({{"name", g.spec.name}, {"unit", g.spec.unit}, {"values", g.values}});
   j["grid"] = grid;
   nlohmann::json arms = nlohmann::json::array();
   for (const Arm& a : s.arms) {

@@ -73,7 +73,9 @@ std::string Meta(sqlite3* db, const std::string& path, const char* key) {
 TrialStore::TrialStore(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
 
 TrialStore::TrialStore(TrialStore&& o) noexcept
-    : db_(o.db_), path_(std::move(o.path_)), fingerprint_(std::move(o.fingerprint_)),
+    : db_(o.db_),
+      path_(std::move(o.path_)),
+      fingerprint_(std::move(o.fingerprint_)),
       shard_(std::move(o.shard_)) {
   o.db_ = nullptr;
 }
@@ -152,10 +154,11 @@ TrialStore TrialStore::OpenExisting(const std::string& path) {
 void TrialStore::Insert(const TrialRecord& r) {
   nlohmann::json vals = nlohmann::json::object();
   for (const auto& [name, v] : r.values) vals[name] = v;
-  Statement s(db_,
-              "INSERT OR IGNORE INTO trials VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-              "?, ?, ?)",
-              path_);
+  Statement s(
+      db_,
+      "INSERT OR IGNORE INTO trials VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?, ?)",
+      path_);
   s.Int(1, r.trial);
   s.Text(2, r.arm);
   s.Int(3, r.cell);
@@ -254,8 +257,8 @@ std::vector<SessionRecord> TrialStore::Sessions() const {
   Statement s(db_, "SELECT shard, jobs, trials, elapsed_s FROM sessions ORDER BY id", path_);
   std::vector<SessionRecord> out;
   while (s.Step()) {
-    out.push_back(SessionRecord{s.ColText(0), static_cast<int>(s.ColInt(1)), s.ColInt(2),
-                                s.ColReal(3)});
+    out.push_back(
+        SessionRecord{s.ColText(0), static_cast<int>(s.ColInt(1)), s.ColInt(2), s.ColReal(3)});
   }
   return out;
 }

@@ -28,13 +28,13 @@ struct TrialRecord {
   int replicate = 0;
   std::uint64_t seed = 0;
   ParameterValues values;
-  bool success = false;            // the program finished and the goal is met
-  std::optional<bool> goal_met;    // none without a goal
-  std::string failing_statement;   // the statement that raised (or "(goal)"), "" on success
-  std::string location;            // its FILE:LINE:COL
-  std::string message;             // the ERROR's message, the goal's explanation, ...
-  std::string termination;         // the last motion's: POSITION, FORCE, TIME ("" none)
-  int predicted = 0;               // contacts (validation, docs/run.md)
+  bool success = false;           // the program finished and the goal is met
+  std::optional<bool> goal_met;   // none without a goal
+  std::string failing_statement;  // the statement that raised (or "(goal)"), "" on success
+  std::string location;           // its FILE:LINE:COL
+  std::string message;            // the ERROR's message, the goal's explanation, ...
+  std::string termination;        // the last motion's: POSITION, FORCE, TIME ("" none)
+  int predicted = 0;              // contacts (validation, docs/run.md)
   int observed = 0;
   int matched = 0;
   int unexpected = 0;

@@ -95,9 +95,9 @@ TrialWorld MakeTrialWorld(const std::shared_ptr<const Scenario>& base,
         Primitive& hole = host.components[static_cast<std::size_t>(fit.hole_component)].primitive;
         hole.radius = peg + v;
         if (const std::string bad = hole.Validate(); !bad.empty()) {
-          throw InputError(SourceLocation{"--vary"},
-                           fmt::format("clearance {} in: the hole of radius {} in: {}", v,
-                                       hole.radius, bad));
+          throw InputError(
+              SourceLocation{"--vary"},
+              fmt::format("clearance {} in: the hole of radius {} in: {}", v, hole.radius, bad));
         }
       }
     } else if (name == "friction") {

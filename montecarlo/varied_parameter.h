@@ -1,6 +1,6 @@
 #pragma once
-// What a Monte-Carlo study can vary (thesis V.2.1's sources of error, and the fit of I.1), and how a
-// trial's values change the world it runs in.
+// What a Monte-Carlo study can vary (thesis V.2.1's sources of error, and the fit of I.1), and how
+// a trial's values change the world it runs in.
 //
 //   accuracy        in    positioning accuracy of the x, y and z axes: each run's hidden error is
 //                         drawn uniformly within +-accuracy per axis (robots/little_robot.yaml

@@ -10,7 +10,6 @@
 #include "engine/common/atomic_file.h"
 
 namespace lama::render {
-namespace {
 
 std::string Escape(const std::string& s) {
   std::string out;
@@ -35,6 +34,8 @@ std::string Escape(const std::string& s) {
   }
   return out;
 }
+
+namespace {
 
 // A "nice" tick step for a span: 1, 2 or 5 times a power of ten, about `count` ticks.
 double TickStep(double span, int count) {

@@ -54,6 +54,9 @@ struct ReportData {
   std::string video;  // relative path of the MP4, or ""
 };
 
+// Text escaped for HTML and SVG (&, <, >, ").
+std::string Escape(const std::string& text);
+
 // The force plot and the contact timeline as SVG documents.
 std::string ForcePlotSvg(const ReportData& data);
 std::string ContactTimelineSvg(const ReportData& data);

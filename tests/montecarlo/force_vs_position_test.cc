@@ -19,9 +19,8 @@ TEST(ForceVsPosition, ForceFeedbackBeatsPositionOnlyAtTheThesisFit) {
   const std::string out =
       (std::filesystem::temp_directory_path() / "lama_mc_force_vs_position").string();
   std::filesystem::remove_all(out);
-  const CliResult r = RunLama({"montecarlo", "--study",
-                               "scenarios/studies/force_vs_position.yaml", "--out", out, "--jobs",
-                               "2"});
+  const CliResult r = RunLama({"montecarlo", "--study", "scenarios/studies/force_vs_position.yaml",
+                               "--out", out, "--jobs", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::cout << r.out;
   std::ifstream in(out + "/summary.json");

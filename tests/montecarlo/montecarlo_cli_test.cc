@@ -50,9 +50,12 @@ json Deterministic(const std::string& dir) {
 
 // The base run: 8 trials of the force-feedback program with friction and force noise drawn.
 std::vector<std::string> BaseArgs(const std::string& out, int jobs) {
-  return {"montecarlo", kScenario,  "--program", kForce,
-          "--trials",   "8",        "--seed",    "5",
-          "--jobs",     std::to_string(jobs),    "--out", out,
+  return {"montecarlo", kScenario,
+          "--program",  kForce,
+          "--trials",   "8",
+          "--seed",     "5",
+          "--jobs",     std::to_string(jobs),
+          "--out",      out,
           "--vary",     "friction=uniform(0.7, 1.3)",
           "--vary",     "force-noise=normal(0.02, 0.005)"};
 }
@@ -71,8 +74,9 @@ TEST(MonteCarloCli, WritesTrialsSummaryAndReport) {
   const std::string& dir = ReferenceRun();
   const std::string csv = Read(dir + "/trials.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')).find("trial,arm,cell,replicate,seed,friction,force-noise,"
-                                               "success,goal_met,failing_statement"),
+  EXPECT_EQ(csv.substr(0, csv.find('\n'))
+                .find("trial,arm,cell,replicate,seed,friction,force-noise,"
+                      "success,goal_met,failing_statement"),
             0u)
       << csv;
   const json s = json::parse(Read(dir + "/summary.json"));
@@ -102,8 +106,7 @@ TEST(MonteCarloCli, SameSeedSameTrialsWhateverTheJobs) {
   // Run again on the finished store: nothing to do, the same files.
   const CliResult again = RunLama(BaseArgs(one, 2));
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_NE(again.out.find("0 trials run now (8 recorded before)"), std::string::npos)
-      << again.out;
+  EXPECT_NE(again.out.find("0 trials run now (8 recorded before)"), std::string::npos) << again.out;
   EXPECT_EQ(Read(one + "/trials.csv"), Read(ReferenceRun() + "/trials.csv"));
 }
 
@@ -239,8 +242,8 @@ TEST(MonteCarloCli, StudyWithArmsAndGrid) {
 TEST(MonteCarloCli, BadInputIsExit2WithAMessage) {
   const std::string out = Out("bad");
   auto run = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args = {"montecarlo", kScenario, "--program", kForce, "--trials",
-                                     "1", "--out", out};
+    std::vector<std::string> args = {"montecarlo", kScenario, "--program", kForce,
+                                     "--trials",   "1",       "--out",     out};
     args.insert(args.end(), extra.begin(), extra.end());
     return RunLama(args);
   };

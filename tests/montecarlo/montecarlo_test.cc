@@ -207,7 +207,8 @@ TEST(StudyFile, ErrorsNameTheFileLineAndColumn) {
   const std::string scenario = kSource + "/scenarios/rod_on_pin.yaml";
   const auto expect_error = [&](const std::string& body, const std::string& where,
                                 const std::string& what) {
-    const std::string path = WriteFile(dir, "s.yaml", "lama: study\nscenario: " + scenario + "\n" + body);
+    const std::string path =
+        WriteFile(dir, "s.yaml", "lama: study\nscenario: " + scenario + "\n" + body);
     try {
       LoadStudy(path);
       ADD_FAILURE() << "no error for:\n" << body;
@@ -285,8 +286,7 @@ TEST(Export, CsvAndSummary) {
             "location,termination,predicted,observed,matched,unexpected,missed,sim_time_s,"
             "message");
   EXPECT_NE(csv.find("0,a,0,0,0,0.001,0.5,1,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\"(ERROR \"\"x, \"\"\"\"y\"\"\"\"\"\")\",q:9:3"), std::string::npos)
-      << csv;
+  EXPECT_NE(csv.find("\"(ERROR \"\"x, \"\"\"\"y\"\"\"\"\"\")\",q:9:3"), std::string::npos) << csv;
   const nlohmann::json s = Summary(study, trials, {{"", 2, 4, 2.0}}, 4);
   EXPECT_EQ(s["trials"], 4);
   EXPECT_EQ(s["successes"], 3);
