@@ -35,3 +35,7 @@ target_compile_definitions(pickplace_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SO
 add_executable(feedback_bench feedback_bench.cc)
 target_link_libraries(feedback_bench PRIVATE lama_options lama_feedback benchmark::benchmark)
 target_compile_definitions(feedback_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Monte-Carlo trials per second per core and the speed-up from one core to two (issue #10).
+add_executable(montecarlo_bench montecarlo_bench.cc)
+target_link_libraries(montecarlo_bench PRIVATE lama_montecarlo)
+target_compile_definitions(montecarlo_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

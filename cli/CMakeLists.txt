@@ -38,3 +38,6 @@ lama_library(lama_cli_compile SOURCES cmd_compile.cc
 target_compile_definitions(lama_cli_compile PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama_cli_compile PUBLIC lama_cli_lib)
 target_link_libraries(lama PRIVATE lama_cli_compile)
+# lama montecarlo and lama merge (issue #10): Monte-Carlo studies on the run pipeline.
+lama_library(lama_cli_montecarlo SOURCES cmd_montecarlo.cc DEPS lama_montecarlo CLI11::CLI11)
+target_link_libraries(lama PRIVATE lama_cli_montecarlo)

@@ -18,5 +18,7 @@ void RegisterRun(CLI::App& app, Runner* run);
 void RegisterGrasps(CLI::App& app, Runner* run);
 void RegisterPath(CLI::App& app, Runner* run);
 void RegisterCompile(CLI::App& app, Runner* run);
+void RegisterMonteCarlo(CLI::App& app, Runner* run);
+void RegisterMerge(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

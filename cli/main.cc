@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   RegisterGrasps(app, &run);
   RegisterPath(app, &run);
   RegisterCompile(app, &run);
+  RegisterMonteCarlo(app, &run);
+  RegisterMerge(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
