@@ -62,7 +62,8 @@ std::vector<std::string> BaseArgs(const std::string& out, int jobs) {
 
 const std::string& ReferenceRun() {
   static const std::string dir = [] {
-    const std::string out = Out("reference");
+    // One per test process: ctest runs these tests in parallel processes.
+    const std::string out = Out("reference_" + std::to_string(getpid()));
     const CliResult r = RunLama(BaseArgs(out, 2));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return out;
