@@ -8,11 +8,16 @@ shift || true
 jobs="$(nproc 2>/dev/null || echo 2)"
 case "$kind" in
   release)
-    cmake -S . -B build/release -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAMA_WERROR=ON "$@" >/dev/null
+    # -g1 (line tables only) keeps backtraces readable and compiles about twice as fast as -g.
+    cmake -S . -B build/release -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DLAMA_WERROR=ON "$@" >/dev/null
     cmake --build build/release -j"$jobs"
     ;;
   asan)
-    cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAMA_SANITIZE=ON -DLAMA_WERROR=ON \
+    # -Og -g1: UBSan at -O2 -g makes a translation unit compile 3x slower (34 s against 10 s for
+    # planner/feedback/compiler.cc); -Og keeps the instrumented tests fast enough.
+    cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-Og -g1 -DNDEBUG" -DLAMA_SANITIZE=ON -DLAMA_WERROR=ON \
       -DLAMA_BUILD_BENCH=OFF "$@" >/dev/null
     cmake --build build/asan -j"$jobs"
     ;;

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "tests/e2e/cli_runner.h"
@@ -45,9 +44,12 @@ std::string BodyAfterLoading(const fs::path& page, const fs::path& work) {
                           dom.string() + " 2> " + (work / "chromium.log").string();
   EXPECT_EQ(std::system(cmd.c_str()), 0) << Slurp(work / "chromium.log");
   const std::string text = Slurp(dom);
-  std::smatch m;
-  if (!std::regex_search(text, m, std::regex("<body[^>]*>"))) return "";
-  return m.str();
+  // std::regex is avoided: GCC 12 warns (maybe-uninitialized) inside <regex> at -O2.
+  const auto begin = text.find("<body");
+  if (begin == std::string::npos) return "";
+  const auto end = text.find('>', begin);
+  if (end == std::string::npos) return "";
+  return text.substr(begin, end - begin + 1);
 }
 
 // Each test runs its own `lama run` in its own folder (ctest runs them in parallel).
