@@ -51,7 +51,14 @@ bool ValidationReport::passed() const {
 ValidationReport Validate(const Predictions& predictions,
                           const std::vector<llama::MotionRecord>& records, double tolerance) {
   ValidationReport report;
-  for (const llama::MotionRecord& rec : records) {
+  for (std::size_t ri = 0; ri < records.size(); ++ri) {
+    const llama::MotionRecord& rec = records[ri];
+    // A statement executed again right after itself (a motion made in steps by a PROG loop) is
+    // judged by its last execution: the earlier steps end by POSITION and miss nothing.
+    const bool repeated = ri + 1 < records.size() &&
+                          records[ri + 1].source.line == rec.source.line &&
+                          records[ri + 1].source.col == rec.source.col &&
+                          records[ri + 1].source.file == rec.source.file;
     MotionValidation mv;
     mv.index = rec.index;
     mv.source = rec.source;
@@ -63,7 +70,7 @@ ValidationReport Validate(const Predictions& predictions,
     if (pm != nullptr) {
       mv.expected = pm->expected;
       mv.termination_ok =
-          pm->expected.empty() ||
+          pm->expected.empty() || (repeated && mv.observed == Termination::kPosition) ||
           std::find(pm->expected.begin(), pm->expected.end(), mv.observed) != pm->expected.end();
       used.assign(pm->contacts.size(), false);
       report.predicted += static_cast<int>(pm->contacts.size());
@@ -94,7 +101,16 @@ ValidationReport Validate(const Predictions& predictions,
     if (pm != nullptr) {
       for (std::size_t k = 0; k < pm->contacts.size(); ++k) {
         const PredictedContact& p = pm->contacts[k];
-        if (used[k] || !p.desired) continue;
+        if (used[k] || !p.desired || repeated) continue;
+        // Ambiguous desired contacts are alternatives (Fig 5.13: the readings cannot tell them
+        // apart): one of them observed is enough.
+        bool alternative_seen = false;
+        for (std::size_t j = 0; j < pm->contacts.size(); ++j) {
+          if (j != k && used[j] && p.ambiguous && pm->contacts[j].ambiguous &&
+              pm->contacts[j].desired)
+            alternative_seen = true;
+        }
+        if (alternative_seen) continue;
         mv.missed.push_back(ContactVerdict{p.a, p.b, 0.0, static_cast<int>(k), true});
       }
     }

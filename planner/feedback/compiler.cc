@@ -95,11 +95,30 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
     force = " WITH " + force;
   } else if (!m.amount_expr.empty()) {  // direction unknown at compile time: both ways
     force = fmt::format(" WHILE (AND {} {})", GuardTest(m, 1, false), GuardTest(m, -1, false));
+  } else if (!m.extra_guards.empty()) {
+    force = fmt::format(" WHILE (AND {} {})", fmt::join(m.extra_guards, " "),
+                        GuardTest(m, direction, false));
   } else {
     force = " WHILE " + GuardTest(m, direction, false);
   }
-  *motion_line = *line + static_cast<int>(lines.size()) + 1;
-  lines.push_back(verb + force + ")");
+  if (m.step > 0 && !m.absolute && m.amount_expr.empty()) {
+    // A stepped force move: each step a short profile, until a contact or the end (V.1.1: Inoue's
+    // force moves are as slow as their servos).
+    const std::string ax(AxisName(m.axis));
+    const bool up = m.amount >= 0;
+    lines.push_back("(PROG ()");
+    lines.push_back(" STEP");
+    *motion_line = *line + static_cast<int>(lines.size()) + 1;
+    lines.push_back(fmt::format("  (CHANGE {} BY ({} {} (- {} (GETMF '{}POS))){})", ax,
+                                up ? "MIN" : "MAX", Num(up ? m.step : -m.step), Num(m.end), ax,
+                                force));
+    lines.push_back("  (COND ((CONTACT?) (RETURN T)))");
+    lines.push_back(fmt::format("  (COND (({} (GETMF '{}POS) {}) (GO STEP))))", up ? "<" : ">", ax,
+                                Num(m.end)));
+  } else {
+    *motion_line = *line + static_cast<int>(lines.size()) + 1;
+    lines.push_back(verb + force + ")");
+  }
 
   // The COND (V.3.2): desired contacts, accidental contacts, the default error.
   std::vector<std::string> branches;
@@ -250,6 +269,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       mj["end"] = m.amount_expr.empty() ? nlohmann::json(std::round(m.end * 1e5) / 1e5)
                                         : nlohmann::json(m.amount_expr);
       mj["guard"] = {{"kind", m.with ? "WITH" : "WHILE"}, {"parameter", m.guard_parameter}};
+      if (m.step > 0) mj["step"] = m.step;  // repeated in steps: judged by its last execution
       mj["expected_termination"] = m.expected_termination;
       mj["must_contact"] = m.must_contact;
       nlohmann::json cs = nlohmann::json::array();

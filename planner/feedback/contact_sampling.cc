@@ -72,6 +72,13 @@ FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int 
   const spatial::Box3& b = solid.aabb_W;
   Primitive box = Primitive::Cuboid(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), b.hi.z() - b.lo.z());
   f.feature = NearestFeature(box, p_W - 0.5 * (b.lo + b.hi));
+  // The vise's blocks as the simulator names them (VISE/JAW+/...); they turn with the vise, so
+  // the face of their box aligned with W is not their own face: any face matches.
+  if (f.part.rfind("VISE-", 0) == 0) {
+    f.component = f.part.substr(5);
+    f.part = "VISE";
+    f.feature = "*";
+  }
   return f;
 }
 
@@ -140,7 +147,7 @@ std::vector<Sample> Samples(const SimWorld& sim, const std::vector<int>& across_
   const Eigen::Matrix3d R = sim.setup.X_WR.rotation();
   std::vector<Sample> out(1);
   for (int k : across_R) {
-    const double e = k == 2 ? u.vertical : u.lateral;
+    const double e = k == 2 ? u.vertical : k == 0 ? u.along_x() : u.lateral;
     if (e <= 0) continue;
     for (double s : {-1.0, 1.0}) out.push_back({s * e * R.col(k), 0.0});
   }
@@ -305,7 +312,9 @@ std::vector<PredictedContact> TranslationHistory(const SimWorld& sim, const Movi
   for (int k = 0; k < 3; ++k) {
     if (k != axis_R) across.push_back(k);
   }
-  const double along = axis_R == 2 ? sim.sampling.vertical : sim.sampling.lateral;
+  const double along = axis_R == 2   ? sim.sampling.vertical
+                       : axis_R == 0 ? sim.sampling.along_x()
+                                     : sim.sampling.lateral;
   return History(
       sim, pose, Samples(sim, across, true), len, start, sign, along, 0.001,
       [&](double t) { return RigidTransform(Eigen::Vector3d(u_W * t)); },

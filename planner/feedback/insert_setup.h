@@ -37,6 +37,9 @@ struct RelativeUncertainty {
   double lateral = 0.0;   // in, along R's x and y (T's xy plane)
   double vertical = 0.0;  // in, along R's z
   double angle = 0.0;     // rad, about R's z
+  // in, along R's x alone once a contact along x has measured it (the landing); < 0: `lateral`.
+  double approach = -1.0;
+  double along_x() const { return approach >= 0 ? approach : lateral; }
   std::string explanation;
 };
 

@@ -64,9 +64,15 @@ struct PlannedMotion {
   double end = 0.0;             // the commanded end position
   // The guard: WHILE (channel < threshold) in the motion's direction, or a WITH goal + servos.
   bool with = false;
-  std::string guard_parameter;       // "detect-contact", "emergency-stop", "inserting-force", ...
-  double torque_arm_in = 0.0;        // RZ: the guard force acts this far from the axis (in)
-  std::vector<std::string> servos;   // WITH: "(YFORCE = 0.)", ...
+  std::string guard_parameter;      // "detect-contact", "emergency-stop", "inserting-force", ...
+  double torque_arm_in = 0.0;       // RZ: the guard force acts this far from the axis (in)
+  std::vector<std::string> servos;  // WITH: "(YFORCE = 0.)", ...
+  // WHILE: further tests AND-ed with the guard, for contacts that push along another axis than the
+  // motion's (an edge scan's rim meets the face head on: the reaction is along the approach).
+  std::vector<std::string> extra_guards;
+  // > 0: the motion is made in steps of this size (in) until a contact or its end, a PROG loop:
+  // LLAMA gives no speed, and a force move must be as slow as the servos that comply with it.
+  double step = 0.0;
   bool must_contact = false;         // a desired contact is the goal: (T (ERROR)) if it is missed
   std::string expected_termination;  // "POSITION" or "FORCE"
   std::vector<PredictedContact> contacts;

@@ -186,7 +186,7 @@ class Planner {
           m->label, c.world.ToString(), c.moving.ToString(), ToString(m->axis),
           Num(c.axis_range.lo), Num(c.axis_range.hi),
           c.unavoidable ? " (from every pose of the range)" : "",
-          c.ambiguous ? " (ambiguous: it overlaps a contact with another object)" : "");
+          c.ambiguous ? " (ambiguous: its range overlaps another contact's)" : "");
       policy_.Decide(&q, c.world.part);
       m->questions.push_back(q);
     }
@@ -337,7 +337,10 @@ class Planner {
 
   // Splits contacts into desired (with the fixed part) and accidental; returns the hull of the
   // desired ranges.
-  Interval MarkDesired(std::vector<PredictedContact>* contacts) const {
+  // `moving_feature`, when given, restricts the desired ones to that feature of the moving
+  // component (CONTACT PEG (HOLE SIDE)).
+  Interval MarkDesired(std::vector<PredictedContact>* contacts,
+                       std::string_view moving_feature = {}) const {
     Interval hull;
     // Desired: the fixed part against the moving feature (the hole's component or the one it is
     // cut in; the peg itself) - not, say, the rod's bar coming down on the pin.
@@ -346,7 +349,8 @@ class Planner {
     const std::string host = mc.parent >= 0 ? held.component(mc.parent).name : mc.name;
     for (PredictedContact& c : *contacts) {
       if (c.world.part == Fixed().part_name &&
-          (c.moving.component == mc.name || c.moving.component == host)) {
+          (c.moving.component == mc.name || c.moving.component == host) &&
+          (moving_feature.empty() || c.moving.feature == moving_feature)) {
         c.role = ContactRole::kDesired;
         hull = hull.Hull(c.axis_range);
       }
@@ -354,22 +358,64 @@ class Planner {
     return hull;
   }
 
+  // Where a motion along R's axis k first meets the fixed part from the nominal pose alone (the
+  // uncertainty range shrunk to nothing).
+  double NominalContact(int k, double sign, double search) {
+    const RelativeUncertainty saved = sim_.sampling;
+    sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
+    const double start = pos_[k];
+    std::vector<PredictedContact> all =
+        TranslationHistory(sim_, pose_, k, sign * search, start, &out_->stats);
+    sim_.sampling = saved;
+    const Interval hull = MarkDesired(&all);
+    if (hull.IsEmpty()) return start + sign * search;
+    return sign > 0 ? hull.lo : hull.hi;
+  }
+
   // A motion along R's axis k that must end on a contact with the fixed part: its distance goes
   // past the last possible desired contact (V.3.2, V.4).
   PlannedMotion GuardedToContact(const ExpandedStep& e, int k, double sign, double search,
-                                 Interval* desired) {
+                                 Interval* desired, std::string_view moving_feature = {}) {
     PlannedMotion m = NewMotion(e, AxisOfR(k));
     std::vector<PredictedContact> all =
         TranslationHistory(sim_, pose_, k, sign * search, m.start, &out_->stats);
-    *desired = MarkDesired(&all);
+    *desired = MarkDesired(&all, moving_feature);
     if (desired->IsEmpty())
       throw InfeasibleError(fmt::format("{}: {} never meets [{}] within {:.4g} in",
                                         e.step->loc.ToString(), e.Label(), Fixed().part_name,
                                         search));
+    // From some poses of the range the desired contact does not happen within the search: its
+    // latest point is then the search's end, and the motion goes all the way (V.4).
+    bool some_miss = false;
+    for (const PredictedContact& c : all) {
+      if (c.role == ContactRole::kDesired && c.samples_touching < c.samples) some_miss = true;
+    }
+    if (some_miss) {
+      double far = m.start + sign * search;
+      // ... but not into an accidental contact beyond the desired one's first point (the rod's
+      // bar coming down on the pin's face): the motion stops short of it.
+      const double first = sign > 0 ? desired->lo : desired->hi;
+      for (const PredictedContact& c : all) {
+        if (c.role == ContactRole::kDesired) continue;
+        const double near = sign > 0 ? c.axis_range.lo : c.axis_range.hi;
+        if (sign * (near - first) > 0 && sign * (far - near) > 0) far = near;
+      }
+      *desired = desired->Hull(Interval(far, far));
+      for (PredictedContact& c : all) {
+        if (c.role == ContactRole::kDesired) c.axis_range = c.axis_range.Hull(Interval(far, far));
+      }
+    }
     const double end = sign > 0 ? desired->hi : desired->lo;
     for (PredictedContact& c : all) {
-      const bool reachable = sign > 0 ? c.axis_range.lo <= end : c.axis_range.hi >= end;
+      const bool reachable = sign > 0 ? c.axis_range.lo < end : c.axis_range.hi > end;
       if (reachable) m.contacts.push_back(c);
+    }
+    // An accidental contact whose range overlaps the desired one cannot be told from it by the
+    // axis reading (V.2.2 (4), Fig 5.13), even on the same object (the rod's bar on the pin's face
+    // against its small end's rim).
+    for (PredictedContact& c : m.contacts) {
+      if (c.role == ContactRole::kAccidental && !c.axis_range.Intersect(*desired).IsEmpty())
+        c.ambiguous = true;
     }
     m.amount = end - m.start;
     m.end = end;
@@ -383,6 +429,13 @@ class Planner {
     const double search = std::abs(CenterR().x()) + Moving().length;
     Interval desired;
     PlannedMotion m = GuardedToContact(e, 0, 1.0, search, &desired);
+    // The step's constraint names the contact: (CONTACT (PEG FRONT) (HOLE FRONT)), the fixed
+    // cylinder's end face that faces the approach, even where the mouth first meets its edge.
+    const bool top_faces = Fixed().X_WC.rotation().col(2).dot(setup_.approach_W) < 0;
+    for (PredictedContact& c : m.contacts) {
+      if (c.role == ContactRole::kDesired && c.world.component == Fixed().component_name)
+        c.world.feature = top_faces ? "TOP" : "BOTTOM";
+    }
     bool ambiguous = false;
     for (const PredictedContact& c : m.contacts) ambiguous |= c.ambiguous;
     m.explain.push_back(fmt::format(
@@ -394,20 +447,28 @@ class Planner {
         "distance {} goes past the last possible contact with [{}] (V.4, Fig 5.13){}",
         Num(m.amount), Fixed().part_name,
         ambiguous ? "; the contacts are ambiguous, so the test only makes sure one happened" : ""));
-    pose_ = Translated(sim_, pose_, 0, desired.Center() - pos_.x());
-    pos_.x() = desired.Center();
+    // The later steps start where the landing really stops from the nominal pose (not the middle
+    // of the widened range): the edge scans depend on how deep the peg's edge sits in the mouth.
+    const double landed = NominalContact(0, 1.0, search);
+    pose_ = Translated(sim_, pose_, 0, landed - pos_.x());
+    pos_.x() = landed;
     landed_x_ = pos_.x();
+    // The landing measured where the face is along x, to the x axis's resolution (V.2.1: a
+    // contact reduces the uncertainty along its normal); across it nothing changed.
+    sim_.sampling.approach = scenario_.robot.axis(Axis::kX).resolution;
     out_->motions.push_back(std::move(m));
   }
 
   void PlanEdge(const ExpandedStep& e, const Relation& rel) {
-    PlannedMotion m0 = NewMotion(e, Axis::kZ);
     const double resolution = scenario_.robot.axis(Axis::kX).resolution;
     if (!backed_off_) {
       // The landing leaves the rim pressed on the face; two resolution steps back free it, so the
-      // scans start clear (and come back with the landing force afterwards).
+      // scans start clear (and come back with the landing force afterwards). The readings are
+      // rounded to the resolution, so the back-off made may be half a step more: the scans are
+      // simulated from there (the farther back, the farther out the rim meets the face again).
       backoff_ = 2 * resolution;
-      pose_ = Translated(sim_, pose_, 0, -backoff_);
+      backoff_sim_ = backoff_ + 0.5 * resolution;
+      pose_ = Translated(sim_, pose_, 0, -backoff_sim_);
       pos_.x() -= backoff_;
       backed_off_ = true;
       z0_ = pos_.z();
@@ -416,6 +477,10 @@ class Planner {
     Interval desired;
     PlannedMotion m = GuardedToContact(e, 2, rel.side, search, &desired);
     m.with = false;
+    // The rim comes back onto the face mostly head on: the reaction is along the approach (x),
+    // so XFORCE guards as well as the scan's own axis, both at the edge-finding force.
+    m.guard_parameter = "edge-finding-force";
+    m.extra_guards.push_back("(XFORCE < \"edge-finding-force\")");
     if (e.step->name == "EDGE+" || edges_ == 0) {
       m.before.push_back(fmt::format("(CHANGE X BY {})", Num(-backoff_)));
       m.before.push_back("(SETQ Z0 (GETMF ZPOS))");
@@ -428,7 +493,8 @@ class Planner {
         "hole's radius {:.4g} + {:.4g}: the desired contact with [{}]'s side may begin in [{}, {}]",
         backoff_, rel.side > 0 ? "up" : "down", Moving().radius, setup_.uncertainty.vertical,
         Fixed().part_name, Num(desired.lo), Num(desired.hi)));
-    (void)m0;
+    m.explain.push_back(
+        "the rim meets the face head on, so XFORCE guards too, both at \"edge-finding-force\"");
     out_->motions.push_back(std::move(m));
   }
 
@@ -456,21 +522,56 @@ class Planner {
     const double c = CenterR().y();
     const double sign = c < 0 ? 1.0 : -1.0;
     const double search = std::abs(c) + Lateral();
-    Interval desired;
-    PlannedMotion m = GuardedToContact(e, 1, sign, search, &desired);
+    // The rim rides on the peg's face with the landing force while the hole slides across, so the
+    // motion is a compliant one, which the swept-volume simulation (rigid motions) cannot follow:
+    // the wall is placed by the geometry of the two cylinders instead. With the hole tilted by t,
+    // its center x before the face (the landing's reading), its far wall meets the peg's edge when
+    // the center is (R_hole + x sin t) / cos t - r_peg from the peg's axis, towards the side the
+    // shift put it on.
+    const double tilt = std::abs(r_ - setup_.r_start);
+    const double x = landed_x_;
+    const double wall = sign * ((Moving().radius + x * std::sin(tilt)) / std::cos(tilt) -
+                                std::min(Fixed().radius, Moving().radius));
+    // The peg's axis is known to the lateral uncertainty E; the rim riding up the edge (a wedge)
+    // pushes the hole on by up to E more before the force shows (x gives way only as fast as its
+    // servo): the contact range is the wall +- 2E, and the motion may go that far past it.
+    const double E = Lateral();
+    PlannedMotion m = NewMotion(e, Axis::kY);
+    PredictedContact pc;
+    pc.moving = FeatureName{Moving().part_name, Moving().component_name, "SIDE"};
+    pc.world = FeatureName{Fixed().part_name, Fixed().component_name, "SIDE"};
+    pc.axis_range = Interval(wall - 2 * E, wall + 2 * E);
+    pc.role = ContactRole::kDesired;
+    pc.unavoidable = true;
+    m.contacts.push_back(pc);
+    m.end = sign > 0 ? pc.axis_range.hi : pc.axis_range.lo;
+    m.amount = m.end - m.start;
+    m.must_contact = true;
+    m.expected_termination = "FORCE";
+    Classify(&m, true);
     m.with = true;
     m.guard_parameter = "contact-force";
     m.servos.push_back("(XFORCE = \"landing-force\")");
-    m.before.push_back(fmt::format("(CHANGE X BY {} WITH (XFORCE = \"landing-force\"))",
-                                   Num(backoff_ + Lateral())));
+    // Sliding sideways x gives way only as fast as its force servo: the move is made in steps of
+    // the lateral uncertainty; and z complies (the CENTER is only as good as the edges, more than
+    // the clearance; once the peg is in the mouth its sides center the hole).
+    m.servos.push_back("(ZFORCE = 0.)");
+    m.step = E;
+    m.before.push_back(
+        fmt::format("(CHANGE X BY {} WITH (XFORCE = \"landing-force\"))", Num(backoff_ + E)));
     side_sign_ = sign;
     m.explain.push_back(fmt::format(
         "back onto the face with the landing force, which stays on (Fig 5.2's FX=); move y {} "
-        "towards the axis of the fit by up to {:.4g} in: the hole's far wall meets [{}]'s side in "
-        "[{}, {}]",
-        sign > 0 ? "+" : "-", search, Fixed().part_name, Num(desired.lo), Num(desired.hi)));
+        "towards the axis of the fit (up to {:.4g} in), in steps of E = {:.4g} with z complying",
+        sign > 0 ? "+" : "-", search, E));
+    m.explain.push_back(fmt::format(
+        "tilted by {:.4g} rad with its center {:.4g} before the face, the hole's far wall meets "
+        "[{}]'s edge at y = ({:.4g} + x sin t) / cos t - {:.4g} = {}; the contact may begin within "
+        "2E of it, [{}, {}], and the motion goes to {}",
+        tilt, -x, Fixed().part_name, Moving().radius, std::min(Fixed().radius, Moving().radius),
+        Num(wall), Num(pc.axis_range.lo), Num(pc.axis_range.hi), Num(m.end)));
     pos_.x() += backoff_;
-    pose_ = Translated(sim_, pose_, 0, backoff_);
+    pose_ = Translated(sim_, pose_, 0, backoff_sim_);
     out_->motions.push_back(std::move(m));
   }
 
@@ -596,6 +697,7 @@ class Planner {
   double landed_x_ = 0.0;
   bool backed_off_ = false;
   double backoff_ = 0.0;
+  double backoff_sim_ = 0.0;
   double z0_ = 0.0;
   int edges_ = 0;
   double side_sign_ = 1.0;

@@ -182,8 +182,10 @@ TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
 
 TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
   const std::string out = OutDir("compiled");
-  CliResult r = RunLama({"run", kScenario, "--out", out, "--json"});
-  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+  CliResult r = RunLama({"run", kScenario, "--out", out, "--json", "--seed", "1"});
+  // The generated program puts the rod on the pin and the physics bears the predictions out:
+  // every desired contact observed where it was predicted (17 of 20 seeds, docs/run.md).
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   for (const char* f : {"program.llama", "predictions.json", "trace.jsonl", "result.json"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   }
@@ -193,6 +195,10 @@ TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
   int predicted = 0;
   for (const json& m : j.at("motions")) predicted += m.at("predicted").is_null() ? 0 : 1;
   EXPECT_GT(predicted, 0);
+  EXPECT_TRUE(j.at("goal_met").get<bool>());
+  EXPECT_TRUE(j.at("success").get<bool>());
+  EXPECT_EQ(j.at("contacts").at("missed").get<int>(), 0);
+  EXPECT_GT(j.at("contacts").at("matched").get<int>(), 3);
 }
 
 }  // namespace

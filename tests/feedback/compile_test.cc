@@ -172,6 +172,47 @@ TEST(FeedbackCompileTest, DistancesFollowTheGeometry) {
   EXPECT_NEAR(MotionEnding(deep, "DROP-INTO/LANDING").end - l0.end, -0.02 * std::cos(0.1), 3e-3);
 }
 
+TEST(FeedbackCompileTest, MateScansWithTheApproachForceAndSlidesInSteps) {
+  const CompileResult r = CompileFile(Src("scenarios/rod_on_pin.yaml"));
+  // EDGE+/EDGE-: the rim comes back onto the face head on, so XFORCE guards the z scans too.
+  const std::string edge = CodeOf(r, "MATE/MATE/EDGE+");
+  EXPECT_NE(edge.find("WHILE (AND (XFORCE < \"edge-finding-force\") (ZFORCE"), std::string::npos)
+      << edge;
+  // The scan goes past the last possible edge; where that range overlaps the rod's bar coming
+  // down on the pin's face (both widened by the vertical uncertainty) the bar is predicted as an
+  // ambiguous accidental contact (Fig 5.13), not tested by position.
+  const PlannedMotion& e1 = MotionEnding(r, "MATE/MATE/EDGE+");
+  for (const PredictedContact& c : e1.contacts) {
+    if (c.moving.component != "BAR") continue;
+    EXPECT_EQ(c.role, ContactRole::kAccidental);
+    EXPECT_TRUE(c.ambiguous);
+    EXPECT_NE(edge.find("overlaps the desired contact: ambiguous"), std::string::npos) << edge;
+  }
+  // CONTACT: a PROG loop of steps of E with z complying, ending within 2E past the wall.
+  const std::string side = CodeOf(r, "MATE/MATE/CONTACT");
+  EXPECT_NE(side.find("(PROG ()"), std::string::npos) << side;
+  EXPECT_NE(side.find("(ZFORCE = 0.)"), std::string::npos) << side;
+  EXPECT_NE(side.find("(GO STEP)"), std::string::npos) << side;
+  const PlannedMotion& c = MotionEnding(r, "MATE/MATE/CONTACT");
+  EXPECT_NEAR(c.step, 0.01, 1e-9);
+  ASSERT_EQ(c.contacts.size(), 1u);
+  EXPECT_EQ(c.contacts[0].moving.ToString(), "PISTON-ROD/PIN-END-HOLE/SIDE");
+  EXPECT_EQ(c.contacts[0].world.ToString(), "PISTON-PIN/PIN/SIDE");
+  // The wall (mid-range) from the two cylinders: (0.081 + x sin 0.1) / cos 0.1 - 0.0805, x the
+  // landing's depth.
+  const double landed = -0.0755;  // about: the tip's edge dips into the tilted mouth
+  EXPECT_NEAR(c.contacts[0].axis_range.Center(),
+              (0.081 + landed * std::sin(0.1)) / std::cos(0.1) - 0.0805, 2e-3);
+  // A looser hole (0.081 -> 0.083) moves the wall out by 0.002 / cos(0.1).
+  const CompileResult loose = CompileFile(VariantScenario(
+      "clearance_wall",
+      {{"radius: 0.081                                 # [T]\n        length: 0.16",
+        "radius: 0.083                                 # [T]\n        length: 0.16"}}));
+  EXPECT_NEAR(MotionEnding(loose, "MATE/MATE/CONTACT").contacts.at(0).axis_range.Center() -
+                  c.contacts[0].axis_range.Center(),
+              0.002 / std::cos(0.1), 1e-3);
+}
+
 TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
   const std::string path =
       VariantScenario("fat_pin", {{"radius: 0.0805      # [T]", "radius: 0.0850      # [T]"}});
@@ -243,10 +284,13 @@ TEST(FeedbackCompileTest, PredictionsListEveryMotionAndContact) {
     const int line = m["program_line"].get<int>();
     ASSERT_GE(line, 1);
     ASSERT_LE(line, static_cast<int>(lines.size()));
-    EXPECT_EQ(lines[static_cast<std::size_t>(line - 1)].rfind(
-                  "(" + m["command"].get<std::string>() + " " + m["axis"].get<std::string>(), 0),
-              0u)
-        << m["label"] << ": " << lines[static_cast<std::size_t>(line - 1)];
+    // (a motion made in steps sits indented inside its PROG loop)
+    const std::string& text = lines[static_cast<std::size_t>(line - 1)];
+    EXPECT_EQ(
+        text.substr(text.find_first_not_of(' '))
+            .rfind("(" + m["command"].get<std::string>() + " " + m["axis"].get<std::string>(), 0),
+        0u)
+        << m["label"] << ": " << text;
   }
 }
 

@@ -87,6 +87,41 @@ TEST(ValidationTest, WrongTerminationFailsAndUnpredictedMotionsOnlyList) {
   EXPECT_FALSE(r.passed());
 }
 
+TEST(ValidationTest, AStatementRepeatedInStepsIsJudgedByItsLastExecution) {
+  // A PROG loop makes the landing in steps: the earlier steps end by POSITION without the contact.
+  const ValidationReport r =
+      Validate(Landing(),
+               {Record(1, 2, Termination::kPosition, {}), Record(2, 2, Termination::kPosition, {}),
+                Record(3, 2, Termination::kForce, {Seen("ROD/END/BOTTOM", "PIN/PIN/TOP", 1.05)})},
+               0.0);
+  EXPECT_EQ(r.missed, 0);
+  EXPECT_EQ(r.matched, 1);
+  EXPECT_TRUE(r.passed());
+  // The last execution still has to make it.
+  const ValidationReport last = Validate(
+      Landing(),
+      {Record(1, 2, Termination::kPosition, {}), Record(2, 2, Termination::kPosition, {})}, 0.0);
+  EXPECT_EQ(last.missed, 1);
+  EXPECT_FALSE(last.passed());
+}
+
+TEST(ValidationTest, OneOfTwoAmbiguousDesiredContactsIsEnough) {
+  // The push ends on either vise jaw (Fig 5.13: the readings cannot tell which).
+  const Predictions p = PredictionsFromJsonText(R"({"program": "p.llama", "motions": [
+      {"line": 2, "col": 1, "expected": ["FORCE"], "contacts": [
+        {"a": "ROD/BAR/BACK", "b": "VISE/JAW+/*", "axis": "X", "min": 1.0, "max": 1.1,
+         "desired": true, "ambiguous": true},
+        {"a": "ROD/BAR/BACK", "b": "VISE/JAW-/*", "axis": "X", "min": 1.0, "max": 1.1,
+         "desired": true, "ambiguous": true}]}]})",
+                                                "p.json");
+  const ValidationReport r = Validate(
+      p, {Record(1, 2, Termination::kForce, {Seen("ROD/BAR/BACK", "VISE/JAW-/FRONT", 1.05)})}, 0.0);
+  EXPECT_EQ(r.matched, 1);
+  EXPECT_EQ(r.missed, 0);
+  EXPECT_TRUE(r.passed());
+  EXPECT_EQ(Validate(p, {Record(1, 2, Termination::kForce, {})}, 0.0).missed, 2);
+}
+
 TEST(PredictionsTest, RoundTripAndLocatedErrors) {
   const Predictions p = Landing();
   const Predictions q = PredictionsFromJsonText(PredictionsToJsonText(p), "q.json");
