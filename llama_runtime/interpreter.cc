@@ -541,6 +541,10 @@ Value Interpreter::DoMotion(const Expr& e) {
     FaultAt(e, f.what());
   }
   request.source = e.loc();
+  if (motions_ >= options_.max_motions) {
+    FaultAt(e, fmt::format("the program made more than {} motions (a loop that makes no progress?)",
+                           options_.max_motions));
+  }
   MotionResult result;
   try {
     result = robot_.Move(request);

@@ -27,6 +27,9 @@ struct RunOptions {
   // is stopped as a fault: a program that loops forever must not hang `lama exec`.
   long long max_statements = 200'000'000;
   int max_call_depth = 1000;  // nested user function calls
+  // Motions before the run is stopped as a fault: a loop of motions that make no progress (a
+  // step below the axis resolution) must not hang either; a real program makes tens.
+  int max_motions = 20'000;
 };
 
 struct RunResult {

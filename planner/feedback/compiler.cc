@@ -106,15 +106,22 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
     // force moves are as slow as their servos).
     const std::string ax(AxisName(m.axis));
     const bool up = m.amount >= 0;
-    lines.push_back("(PROG ()");
+    // The loop stops within a resolution step of the end (a shorter step would not move the
+    // axis, and the reading would never get there) and after at most `steps` steps.
+    const double resolution = m.resolution > 0 ? m.resolution : 0.001;
+    const int steps = static_cast<int>(std::ceil(std::abs(m.amount) / m.step)) + 1;
+    lines.push_back("(PROG (N)");
+    lines.push_back("  (SETQ N 0)");
     lines.push_back(" STEP");
+    lines.push_back("  (SETQ N (+ N 1))");
     *motion_line = *line + static_cast<int>(lines.size()) + 1;
     lines.push_back(fmt::format("  (CHANGE {} BY ({} {} (- {} (GETMF '{}POS))){})", ax,
                                 up ? "MIN" : "MAX", Num(up ? m.step : -m.step), Num(m.end), ax,
                                 force));
     lines.push_back("  (COND ((CONTACT?) (RETURN T)))");
-    lines.push_back(fmt::format("  (COND (({} (GETMF '{}POS) {}) (GO STEP))))", up ? "<" : ">", ax,
-                                Num(m.end)));
+    lines.push_back(fmt::format("  (COND ((AND ({} (GETMF '{}POS) {}) (< N {})) (GO STEP))))",
+                                up ? "<" : ">", ax,
+                                Num(up ? m.end - resolution : m.end + resolution), steps));
   } else {
     *motion_line = *line + static_cast<int>(lines.size()) + 1;
     lines.push_back(verb + force + ")");

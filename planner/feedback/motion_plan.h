@@ -73,7 +73,8 @@ struct PlannedMotion {
   // > 0: the motion is made in steps of this size (in) until a contact or its end, a PROG loop:
   // LLAMA gives no speed, and a force move must be as slow as the servos that comply with it.
   double step = 0.0;
-  bool must_contact = false;         // a desired contact is the goal: (T (ERROR)) if it is missed
+  double resolution = 0.0;    // the axis's resolution (in), where the steps stop short of the end
+  bool must_contact = false;  // a desired contact is the goal: (T (ERROR)) if it is missed
   std::string expected_termination;  // "POSITION" or "FORCE"
   std::vector<PredictedContact> contacts;
   std::vector<std::string> explain;  // why each number was chosen (--explain)

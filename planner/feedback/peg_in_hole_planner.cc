@@ -557,6 +557,7 @@ class Planner {
     // the clearance; once the peg is in the mouth its sides center the hole).
     m.servos.push_back("(ZFORCE = 0.)");
     m.step = E;
+    m.resolution = scenario_.robot.axis(Axis::kY).resolution;
     m.before.push_back(
         fmt::format("(CHANGE X BY {} WITH (XFORCE = \"landing-force\"))", Num(backoff_ + E)));
     side_sign_ = sign;

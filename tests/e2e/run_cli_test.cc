@@ -201,5 +201,26 @@ TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
   EXPECT_GT(j.at("contacts").at("matched").get<int>(), 3);
 }
 
+// Issue #9: faults the planner does not know of, caught by the checks it generated - a located
+// ERROR of the compiled program, never a crash or a hang.
+TEST(RunCliTest, EveryFaultKindIsCaughtByAGeneratedCheck) {
+  for (const char* fault :
+       {"offset:PISTON-PIN=0,0.03,0", "missing:PISTON-PIN", "grip:0.05", "friction:5"}) {
+    const std::string out =
+        OutDir(std::string("fault_") + std::to_string(std::hash<std::string>{}(fault)));
+    CliResult r = RunLama({"run", kScenario, "--out", out, "--seed", "1", "--inject", fault});
+    EXPECT_EQ(r.exit_code, 1) << fault << "\n" << r.out << r.err;
+    const json j = ReadJson(out + "/result.json");
+    EXPECT_FALSE(j.at("success").get<bool>()) << fault;
+    const json& e = j.at("error");
+    ASSERT_TRUE(e.is_object()) << fault;
+    // The ERROR form of a generated check: in program.llama, its message naming the strategy step.
+    EXPECT_NE(e.at("file").get<std::string>().find("program.llama"), std::string::npos) << fault;
+    EXPECT_GT(e.at("line").get<int>(), 0) << fault;
+    EXPECT_EQ(e.at("message").get<std::string>().rfind("INSERT/DO/PEG-IN-HOLE/", 0), 0u)
+        << fault << ": " << e.at("message");
+  }
+}
+
 }  // namespace
 }  // namespace lama::testing

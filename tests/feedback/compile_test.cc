@@ -190,7 +190,7 @@ TEST(FeedbackCompileTest, MateScansWithTheApproachForceAndSlidesInSteps) {
   }
   // CONTACT: a PROG loop of steps of E with z complying, ending within 2E past the wall.
   const std::string side = CodeOf(r, "MATE/MATE/CONTACT");
-  EXPECT_NE(side.find("(PROG ()"), std::string::npos) << side;
+  EXPECT_NE(side.find("(PROG (N)"), std::string::npos) << side;
   EXPECT_NE(side.find("(ZFORCE = 0.)"), std::string::npos) << side;
   EXPECT_NE(side.find("(GO STEP)"), std::string::npos) << side;
   const PlannedMotion& c = MotionEnding(r, "MATE/MATE/CONTACT");
