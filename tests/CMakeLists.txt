@@ -95,7 +95,9 @@ lama_test(report_browser_test LABEL render LABELS e2e
   DEPS lama_cli_runner)
 add_dependencies(report_browser_test lama)
 # Issue #4's study of the rod-on-pin examples on the Bullet robot: 3 seeds always, 20 seeds slow.
-lama_test(e2e_rod_on_pin_study_test LABEL e2e
+# `heavy`: many whole simulated runs through the CLI, minutes under ASan; they run in the release
+# pass only (the code they drive is covered under ASan by the other tests).
+lama_test(e2e_rod_on_pin_study_test LABEL e2e LABELS heavy
   SOURCES e2e/rod_on_pin_study_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_rod_on_pin_study_test lama)
@@ -122,7 +124,7 @@ add_dependencies(feedback_compile_test lama)
 lama_test(montecarlo_test LABEL montecarlo
   SOURCES montecarlo/montecarlo_test.cc
   DEPS lama_montecarlo)
-lama_test(montecarlo_cli_test LABEL montecarlo
+lama_test(montecarlo_cli_test LABEL montecarlo LABELS heavy
   SOURCES montecarlo/montecarlo_cli_test.cc
   DEPS lama_cli_runner lama_montecarlo nlohmann_json::nlohmann_json)
 add_dependencies(montecarlo_cli_test lama)
