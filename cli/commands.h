@@ -20,5 +20,6 @@ void RegisterPath(CLI::App& app, Runner* run);
 void RegisterCompile(CLI::App& app, Runner* run);
 void RegisterMonteCarlo(CLI::App& app, Runner* run);
 void RegisterMerge(CLI::App& app, Runner* run);
+void RegisterPlan(CLI::App& app, Runner* run);
 
 }  // namespace lama::cli

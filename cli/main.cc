@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   RegisterCompile(app, &run);
   RegisterMonteCarlo(app, &run);
   RegisterMerge(app, &run);
+  RegisterPlan(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -130,3 +130,12 @@ lama_test(montecarlo_study_test LABEL slow_montecarlo
   SOURCES montecarlo/force_vs_position_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(montecarlo_study_test lama)
+# The assembly planner (issue #8).
+lama_test(assembly_test LABEL assembly
+  SOURCES assembly/operators_test.cc assembly/planner_test.cc
+  DEPS lama_assembly lama_model)
+target_compile_definitions(assembly_test PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+lama_test(assembly_cli_test LABEL assembly LABELS e2e
+  SOURCES assembly/plan_cli_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(assembly_cli_test lama)
