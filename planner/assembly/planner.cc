@@ -7,12 +7,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
 
 #include "engine/common/error.h"
+#include "engine/common/text.h"
 #include "engine/common/units.h"
 #include "engine/spatial/world.h"
 #include "planner/pickplace/pickplace.h"
@@ -727,6 +727,17 @@ class Planner {
           "down elsewhere",
           Name(c.part), GroupText(*s, s->vise));
     }
+    // What the vise and the hand can take, before any step is spent on it.
+    const std::string clamp = CheckClampable(*s, c);
+    if (!clamp.empty() || !F(c.part).graspable) {
+      std::vector<std::string> reasons;
+      if (!clamp.empty()) reasons.push_back("the vise cannot take " + Name(c.part) + ": " + clamp);
+      if (!F(c.part).graspable) {
+        reasons.push_back("the hand cannot hold " + Name(c.part) +
+                          " to put it in the vise: " + F(c.part).grasp);
+      }
+      return Join(reasons, "; and ");
+    }
     why = Hold(c, "to put it in the vise: " + purpose, k, s);
     if (!why.empty()) return why;
     why = Apply("PLACE-IN-VISE", c, purpose, k, s);
@@ -793,11 +804,6 @@ class Planner {
       parts.push_back(ToLower(c.name) + " " + Join(names, "+"));
     }
     return parts.empty() ? "" : " (" + Join(parts, ", ") + ")";
-  }
-
-  static std::string ToLower(std::string s) {
-    for (char& ch : s) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    return s;
   }
 
   // Establishes the option's prerequisites, checks the operator's requirements, applies it.
@@ -1010,9 +1016,7 @@ nlohmann::json PlanJson(const PlanResult& result) {
     nlohmann::json s;
     s["op"] = st.op;
     for (const auto& [key, value] : st.args) {
-      std::string k = key;
-      for (char& ch : k) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-      s[k] = value;
+      s[ToLower(key)] = value;
     }
     s["such_that"] = st.such_that.empty() ? nlohmann::json() : nlohmann::json(st.such_that);
     if (!st.comment.empty()) s["note"] = st.comment;

@@ -31,6 +31,10 @@ TEST(PlanCliTest, ImpossibleDescriptionExits3WithTheReason) {
   EXPECT_NE(r.err.find("no plan exists"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the hand cannot hold [SHAFT]"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("the hand cannot hold [BLOCK]"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the vise cannot take [SHAFT]: [SHAFT] is 1.4 in across the jaws"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("the vise cannot take [BLOCK]"), std::string::npos) << r.err;
 }
 
 TEST(PlanCliTest, MalformedOperatorFileExits2WithItsLocation) {
