@@ -42,6 +42,7 @@ target_link_libraries(lama PRIVATE lama_cli_compile)
 lama_library(lama_cli_montecarlo SOURCES cmd_montecarlo.cc DEPS lama_montecarlo CLI11::CLI11)
 target_link_libraries(lama PRIVATE lama_cli_montecarlo)
 # lama plan (issue #8): the assembly planner.
-lama_library(lama_cli_plan SOURCES cmd_plan.cc DEPS lama_assembly lama_model fmt::fmt CLI11::CLI11)
+lama_library(lama_cli_plan SOURCES cmd_plan.cc
+  DEPS lama_assembly lama_assembly_physics lama_model fmt::fmt CLI11::CLI11)
 target_compile_definitions(lama_cli_plan PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama PRIVATE lama_cli_plan)

@@ -11,6 +11,7 @@
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "planner/assembly/planner.h"
+#include "planner/assembly/stability.h"
 
 namespace lama::cli {
 namespace {
@@ -20,6 +21,7 @@ struct PlanCliOptions {
   std::string operators;
   bool json = false;
   bool explain = false;
+  bool physics = false;
   int max_nodes = 10000;
 };
 
@@ -41,6 +43,7 @@ int RunPlan(const PlanCliOptions& opt) {
   const assembly::OperatorLibrary ops = assembly::LoadOperators(FindOperators(opt));
   assembly::PlanOptions po;
   po.max_nodes = opt.max_nodes;
+  if (opt.physics) po.settle = assembly::BulletSettle(scenario.scene);
   const assembly::PlanResult r = assembly::PlanAssembly(scenario, ops, po);
   if (opt.json) {
     std::cout << assembly::PlanJson(r).dump(2) << "\n";
@@ -87,6 +90,9 @@ void RegisterPlan(CLI::App& app, Runner* run) {
   cmd->add_flag("--explain", opt->explain,
                 "print what was computed from the scene, what the search tried and why each "
                 "step is there");
+  cmd->add_flag("--physics", opt->physics,
+                "decide whether a part let go on a pin stays as placed by settling it in the "
+                "Bullet world (Fig 6.2) instead of the static center-of-mass test");
   cmd->add_option("--max-nodes", opt->max_nodes, "bound on the search (operator applications)")
       ->check(CLI::PositiveNumber);
   cmd->callback([opt, run] { *run = [opt] { return RunPlan(*opt); }; });

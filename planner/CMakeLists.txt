@@ -13,3 +13,6 @@ lama_library(lama_feedback
 lama_library(lama_assembly
   SOURCES assembly/operators.cc assembly/planner.cc
   DEPS lama_pickplace lama_model lama_reader nlohmann_json::nlohmann_json fmt::fmt)
+# Stability by physics for the assembly planner (issue #8, thesis Fig 6.2): the Bullet world.
+lama_library(lama_assembly_physics SOURCES assembly/stability.cc
+  DEPS lama_assembly lama_physics lama_spatial lama_model fmt::fmt)

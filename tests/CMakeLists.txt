@@ -139,3 +139,7 @@ lama_test(assembly_cli_test LABEL assembly LABELS e2e
   SOURCES assembly/plan_cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(assembly_cli_test lama)
+lama_test(assembly_physics_test LABEL assembly
+  SOURCES assembly/stability_test.cc
+  DEPS lama_assembly_physics lama_assembly lama_model)
+target_compile_definitions(assembly_physics_test PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 
 #include "engine/common/error.h"
 #include "engine/common/text.h"
@@ -418,6 +419,7 @@ class Planner {
             *how = fmt::format("{} rests on the upright {}", Name(x), Name(f.peg));
             return "";
           }
+          if (opt_.settle) return SettledOnPin(s, f, x, how, turns);
           Eigen::Vector3d v = F(x).com_P - h.X_PC.translation();
           v -= v.dot(a_P) * a_P;
           const double dz = (F(x).X_WP.rotation() * v).z();
@@ -457,6 +459,39 @@ class Planner {
       return "";
     }
     return "nothing would hold " + Name(x) + " once let go";
+  }
+
+  // Fig 6.2 by physics: the part settled on the pin in the Bullet world, put on a little off the
+  // orientation it is held in (its declared angular uncertainty) either way.
+  std::string SettledOnPin(const State& s, const Fit& f, int x, std::string* how,
+                           bool* turns) const {
+    const Placement* pl = scene_.PlacementOf(x);
+    const double off = std::max(Degrees(1), pl ? pl->uncertainty.angle : 0.0);
+    double worst = 0.0;
+    for (double roll : {off, -off}) {
+      const auto key = std::make_tuple(f.peg, f.hole_part, f.hole_comp, s.vise_angle, roll);
+      auto it = settled_.find(key);
+      if (it == settled_.end()) {
+        it = settled_
+                 .emplace(key, opt_.settle(f.peg, f.peg_comp, f.hole_part, f.hole_comp,
+                                           s.vise_angle, roll))
+                 .first;
+      }
+      worst = std::max(worst, it->second);
+    }
+    if (worst < opt_.settle_turn_limit) {
+      *how = fmt::format(
+          "{} settled on {} in the Bullet world from {} deg either way turns at "
+          "most {} deg: it is stable as placed (Fig 6.2, by physics)",
+          Name(x), Name(f.peg), Deg(off), Deg(worst));
+      return "";
+    }
+    if (turns != nullptr) *turns = true;
+    *how = fmt::format(
+        "{} settled on {} in the Bullet world from {} deg off turns {} deg: let "
+        "go, its orientation is no longer known (VI.2, Fig 6.2, by physics)",
+        Name(x), Name(f.peg), Deg(off), Deg(worst));
+    return "";
   }
 
   // Openings of a part's holes (directions in P) that reach its surface, other than `except`.
@@ -958,6 +993,7 @@ class Planner {
   std::vector<std::string> tried_;
   std::string failed_before_;
   int nodes_ = 0;
+  mutable std::map<std::tuple<int, int, int, double, double>, double> settled_;
 };
 
 }  // namespace

@@ -18,6 +18,7 @@
 // and tolerated uncertainty. When a later step finds no option it backtracks; the search is
 // bounded by PlanOptions::max_nodes. Everything it tried is in PlanResult::tried.
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -27,8 +28,19 @@
 
 namespace lama::assembly {
 
+// Stability by physics (stability.h, Fig 6.2): how far (rad) a holed part let go on a clamped pin
+// turns about it, the pin clamped at `vise_angle` and the part put on rolled by `roll` from the
+// orientation the hand holds it in.
+using SettleFn = std::function<double(int peg_part, int peg_comp, int hole_part, int hole_comp,
+                                      double vise_angle, double roll)>;
+
 struct PlanOptions {
   int max_nodes = 10000;  // operator applications tried before the search gives up
+  // When set, SUPPORTED of a part free to turn on a horizontal pin is decided by settling it at
+  // the part's declared angular uncertainty either way (at least 1 degree): it stays as placed if
+  // it turns less than `settle_turn_limit`. Unset: the static test (center of mass below the pin).
+  SettleFn settle;
+  double settle_turn_limit = 0.5;  // rad
 };
 
 // One step of the plan: an operator with its arguments as the thesis writes them.
