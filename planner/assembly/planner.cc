@@ -82,6 +82,9 @@ struct Choice {
   std::string label;
 };
 
+// A length for messages: rounding noise shown as 0.
+double Clean(double x) { return std::abs(x) < 1e-9 ? 0.0 : x; }
+
 std::string Deg(double rad) { return fmt::format("{:g}", std::round(ToDegrees(rad) * 100) / 100); }
 
 std::string Join(const std::vector<std::string>& v, const std::string& sep) {
@@ -106,6 +109,15 @@ class Planner {
     s.turned.assign(n, false);
     s.last_grasp.assign(n, -1);
     if (scene_.vise) s.vise_angle = scene_.vise->angle;
+    // Where the scene starts the parts: one may already be clamped or in the hand (the rod on the
+    // pin of V.4 starts so).
+    for (const Placement& pl : scene_.placements) {
+      if (pl.frame == PlacementFrame::kVise) s.vise = pl.part;
+      if (pl.frame == PlacementFrame::kHand) {
+        s.hand = pl.part;
+        s.moved[static_cast<std::size_t>(pl.part)] = true;
+      }
+    }
     PlanResult r;
     State done;
     const std::string why = Search(0, s, &done, 0);
@@ -388,7 +400,7 @@ class Planner {
       return fmt::format(
           "{} is {:.4g} in long: gripped over the jaws' {:.4g} in it sticks out "
           "{:.4g} in, and the description inserts {:.4g} in onto it",
-          Name(x.part), length_hi - length_lo, jaw_depth, protrusion, need);
+          Name(x.part), length_hi - length_lo, jaw_depth, Clean(protrusion), need);
     }
     const double load = GroupMass(s, x.part) * kGravity + InsertingForce();
     if (F(x.part).vise_capacity_n < load) {

@@ -129,6 +129,16 @@ TEST(AssemblyPlannerTest, APistonStandingCavityDownIsRefused) {
   EXPECT_NE(r.reason.find("Fig 6.2"), std::string::npos) << r.reason;
 }
 
+// The rod-on-pin scene starts with the pin clamped and the rod in the hand: nothing to set up.
+TEST(AssemblyPlannerTest, PartsAlreadyClampedAndHeldNeedNoSetup) {
+  const Scenario sc = LoadScenario(Source("scenarios/rod_on_pin.yaml"));
+  const PlanResult r = PlanAssembly(sc, Ops());
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(FormatPlan(r),
+            "(INSERT OBJ1: [PISTON-PIN]\n        OBJ2: [ROD SMALL-END-HOLE])\n"
+            "(UNGRASP OBJ: [ROD])\n");
+}
+
 TEST(AssemblyPlannerTest, TheSearchIsBounded) {
   const Scenario sc = LoadScenario(Source("scenarios/piston_assembly.yaml"));
   PlanOptions o;
