@@ -41,5 +41,6 @@ target_link_libraries(montecarlo_bench PRIVATE lama_montecarlo)
 target_compile_definitions(montecarlo_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Assembly planner: plan time of the piston assembly, Fig 1.7 to Fig 1.8 (issue #8).
 add_executable(assembly_bench assembly_bench.cc)
-target_link_libraries(assembly_bench PRIVATE lama_options lama_assembly lama_model benchmark::benchmark)
+target_link_libraries(assembly_bench PRIVATE lama_options lama_assembly lama_assembly_physics lama_model
+                                             benchmark::benchmark)
 target_compile_definitions(assembly_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,11 +4,13 @@
 //   BM_PlanPiston      scenario and operator file loaded once; PlanAssembly() per iteration
 //                      (grasp sets of the three parts at their start poses, then the search)
 //   BM_LoadAndPlan     the whole `lama plan` work, loading included
+//   BM_PlanPistonPhysics  as BM_PlanPiston with stability on the pin settled in Bullet (--physics)
 
 #include <benchmark/benchmark.h>
 
 #include "engine/model/loader.h"
 #include "planner/assembly/planner.h"
+#include "planner/assembly/stability.h"
 
 namespace lama::assembly {
 namespace {
@@ -41,6 +43,18 @@ void BM_LoadAndPlan(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadAndPlan)->Unit(benchmark::kMillisecond);
+
+void BM_PlanPistonPhysics(benchmark::State& state) {
+  const Scenario scenario = LoadScenario(kScenario);
+  const OperatorLibrary ops = LoadOperators(kOperators);
+  PlanOptions options;
+  options.settle = BulletSettle(scenario.scene);
+  for (auto _ : state) {
+    PlanResult r = PlanAssembly(scenario, ops, options);
+    benchmark::DoNotOptimize(r.steps);
+  }
+}
+BENCHMARK(BM_PlanPistonPhysics)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace lama::assembly

@@ -178,6 +178,15 @@ class Planner {
         }
         st.roles[role] = ResolveList(*n);
       }
+      if (st.spec->arguments.size() == 2) {
+        for (const ObjRef& x : st.roles.at(st.spec->arguments[0]))
+          for (const ObjRef& y : st.roles.at(st.spec->arguments[1]))
+            if (x.part == y.part) {
+              throw InputError(a.loc, fmt::format("{} names {} as both {} and {}", a.op,
+                                                  scene_.part(x.part).name, st.spec->arguments[0],
+                                                  st.spec->arguments[1]));
+            }
+      }
       steps_.push_back(std::move(st));
     }
   }
