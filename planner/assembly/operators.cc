@@ -243,7 +243,14 @@ OperatorLibrary ParseOperators(const std::string& text, const std::string& file)
     lib.operators.push_back(std::move(op));
   }
   for (const std::string& needed : NeededOperators()) {
-    if (lib.Find(needed) == nullptr) {
+    if (const OperatorSpec* op = lib.Find(needed)) {
+      // The planner binds a setup operator to one part and a fit to a peg and its holes.
+      const std::size_t want = needed == "INSERT" || needed == "PUSH-INTO" ? 2 : 1;
+      if (op->arguments.size() != want) {
+        throw InputError(op->loc, fmt::format("{} must take {} argument(s), not {}", op->name, want,
+                                              op->arguments.size()));
+      }
+    } else {
       throw InputError(SourceLocation{file, 0, 0},
                        "the operator file does not define " + needed + ", which the planner needs");
     }

@@ -240,11 +240,11 @@ class Planner {
     // The deepest insertion onto each part the description asks for: what a clamped peg must
     // stick out of the jaws.
     for (const Step& st : steps_) {
-      if (st.spec->name != "INSERT") continue;
-      const ObjRef& peg = st.roles.at("OBJ1").front();
+      if (st.spec->name != "INSERT" || st.spec->arguments.size() != 2) continue;
+      const ObjRef& peg = st.roles.at(st.spec->arguments.front()).front();
       double need = 0.0;
       const Fit partly = Partly(st);
-      for (const ObjRef& h : st.roles.at("OBJ2")) {
+      for (const ObjRef& h : st.roles.at(st.spec->arguments.back())) {
         const int hc = HoleOf(h);
         if (partly.partly) {
           need = std::max(need, std::isnan(partly.depth) ? 0.0 : partly.depth);
@@ -936,7 +936,9 @@ class Planner {
     out.description_step = static_cast<int>(k);
     const std::vector<ObjRef>& holes = st.roles.at(st.spec->arguments.back());
     if (st.spec->name == "INSERT") {
-      out.args = {{"OBJ1", peg.text}, {"OBJ2", st.source->Arg("OBJ2")->ToString()}};
+      out.args = {{"OBJ1", peg.text}};
+      if (const sexpr::Node* obj2 = st.source->Arg(st.spec->arguments.back()))
+        out.args.emplace_back("OBJ2", obj2->ToString());
       if (const sexpr::Node* such = st.source->Arg("SUCH-THAT")) out.such_that = such->ToString();
     } else {
       // Fig 1.8 writes a push by its pin and the fits it completes.

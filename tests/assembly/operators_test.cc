@@ -69,6 +69,10 @@ TEST(OperatorsTest, MalformedFilesAreRefusedWithTheirLocation) {
   // An operator defined twice.
   ExpectRefused(rest + "(OPERATOR INSERT (ARGUMENTS A B))\n(OPERATOR PUSH-INTO (ARGUMENTS A))\n",
                 "ops.lisp:7:1", "defined twice");
+  // The planner binds GRASP to one part.
+  ExpectRefused("(OPERATOR INSERT (ARGUMENTS A B))\n(OPERATOR GRASP (ARGUMENTS A B))\n" +
+                    rest.substr(rest.find('\n') + 1),
+                "ops.lisp:2:1", "GRASP must take 1 argument(s), not 2");
   // An operator the planner needs is missing.
   ExpectRefused("(OPERATOR GRASP (ARGUMENTS OBJ))\n", "ops.lisp", "does not define UNGRASP");
 }
