@@ -26,7 +26,8 @@ lama_library(lama_run_pipeline SOURCES run_pipeline.cc
   DEPS lama_validation lama_sim_robot lama_render lama_goal lama_common lama_model nlohmann_json::nlohmann_json
        fmt::fmt)
 target_link_libraries(lama_run_pipeline PUBLIC lama_cli_lib)
-lama_library(lama_cli_run SOURCES cmd_run.cc DEPS lama_run_pipeline lama_feedback CLI11::CLI11)
+lama_library(lama_cli_run SOURCES cmd_run.cc
+  DEPS lama_run_pipeline lama_feedback lama_assembly CLI11::CLI11)
 target_compile_definitions(lama_cli_run PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama PRIVATE lama_cli_run)
 # lama grasps, lama path (issue #6): grasp sets and collision-free paths.

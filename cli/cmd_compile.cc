@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "cli/exit_codes.h"
 #include "cli/output.h"
 #include "engine/common/error.h"
@@ -32,13 +33,8 @@ struct CompileOptions {
 // The strategy library: as given, else `strategies/` beside the scenario, else the source tree's.
 std::string FindStrategies(const CompileOptions& opt) {
   if (!opt.strategies.empty()) return opt.strategies;
-  const std::filesystem::path beside =
-      std::filesystem::path(opt.scenario).parent_path() / "strategies";
-  if (std::filesystem::is_directory(beside)) return beside.string();
-  const std::string built = std::string(LAMA_DATA_DIR) + "/scenarios/strategies";
-  if (std::filesystem::is_directory(built)) return built;
-  throw InputError(SourceLocation{opt.scenario, 0, 0},
-                   "cannot find the strategy library; give it with --strategies DIR");
+  return FindBesideScenario(opt.scenario, "strategies", LAMA_DATA_DIR,
+                            "the strategy library; give it with --strategies DIR");
 }
 
 int RunCompile(const CompileOptions& opt) {

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "cli/exit_codes.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
@@ -29,13 +30,8 @@ struct PlanCliOptions {
 // the source tree's.
 std::string FindOperators(const PlanCliOptions& opt) {
   if (!opt.operators.empty()) return opt.operators;
-  const std::string name = "operators/assembly_operators.lisp";
-  const std::filesystem::path beside = std::filesystem::path(opt.scenario).parent_path() / name;
-  if (std::filesystem::is_regular_file(beside)) return beside.string();
-  const std::string built = std::string(LAMA_DATA_DIR) + "/scenarios/" + name;
-  if (std::filesystem::is_regular_file(built)) return built;
-  throw InputError(SourceLocation{opt.scenario, 0, 0},
-                   "cannot find the assembly operator file; give it with --operators FILE");
+  return FindBesideScenario(opt.scenario, "operators/assembly_operators.lisp", LAMA_DATA_DIR,
+                            "the assembly operator file; give it with --operators FILE");
 }
 
 int RunPlan(const PlanCliOptions& opt) {

@@ -11,11 +11,14 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/data_files.h"
 #include "cli/exit_codes.h"
 #include "cli/output.h"
 #include "cli/run_pipeline.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
+#include "planner/assembly/operators.h"
+#include "planner/assembly/planner.h"
 #include "planner/feedback/compiler.h"
 
 namespace lama::cli {
@@ -55,11 +58,7 @@ void ParseSize(const std::string& text, RenderRequest* r) {
 
 // The strategy library beside the scenario, else the source tree's.
 std::string FindStrategies(const std::string& scenario) {
-  const std::filesystem::path beside = std::filesystem::path(scenario).parent_path() / "strategies";
-  if (std::filesystem::is_directory(beside)) return beside.string();
-  const std::string built = std::string(LAMA_DATA_DIR) + "/scenarios/strategies";
-  if (std::filesystem::is_directory(built)) return built;
-  throw InputError(SourceLocation{scenario, 0, 0}, "cannot find the strategy library");
+  return FindBesideScenario(scenario, "strategies", LAMA_DATA_DIR, "the strategy library");
 }
 
 // Without --program: the scenario's plan compiled by the feedback planner (lama compile) into
@@ -67,6 +66,21 @@ std::string FindStrategies(const std::string& scenario) {
 // exists for the plan.
 void CompileInto(RunRequest* req, const std::string& dir) {
   const Scenario scenario = LoadScenario(req->scenario_path);
+  // DIR/plan.sexp: the scenario's complete plan (Fig 1.8) when it gives one, else the Assembly
+  // Planner's from its description (lama plan; exit 3 when none exists).
+  std::string plan_text;
+  if (scenario.plan) {
+    plan_text = "; the assembly plan given in " + req->scenario_path + "\n";
+    for (const AssemblyStep& st : *scenario.plan) plan_text += st.form.ToString() + "\n";
+  } else {
+    const assembly::OperatorLibrary ops = assembly::LoadOperators(
+        FindBesideScenario(req->scenario_path, "operators/assembly_operators.lisp", LAMA_DATA_DIR,
+                           "the assembly operator file"));
+    const assembly::PlanResult planned = assembly::PlanAssembly(scenario, ops);
+    if (!planned.feasible) throw InfeasibleError("no assembly plan exists: " + planned.reason);
+    plan_text = "; planned by the Assembly Planner (lama plan " + req->scenario_path + ")\n" +
+                assembly::FormatPlan(planned);
+  }
   const StrategyLibrary library =
       StrategyLibrary::LoadDirectory(FindStrategies(req->scenario_path));
   const feedback::CompileResult compiled =
@@ -74,6 +88,8 @@ void CompileInto(RunRequest* req, const std::string& dir) {
   std::filesystem::create_directories(dir);
   req->program_path = (std::filesystem::path(dir) / "program.llama").string();
   req->predictions_path = (std::filesystem::path(dir) / "predictions.json").string();
+  WriteFileAtomically((std::filesystem::path(dir) / "plan.sexp").string(), plan_text);
+  req->plan_text = plan_text;
   WriteFileAtomically(req->program_path, compiled.program);
   WriteFileAtomically(req->predictions_path, compiled.predictions.dump(2) + "\n");
 }

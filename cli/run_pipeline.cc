@@ -341,7 +341,9 @@ render::ReportData MakeReport(const RunRequest& req, const Scenario& scenario, c
                    o.validation.missed)},
       {"time", fmt::format("{:.3f} s simulated in {:.3f} s wall", o.sim_time_s, o.wall_time_s)},
   };
-  if (scenario.plan) {
+  if (!req.plan_text.empty()) {
+    d.plan = req.plan_text;
+  } else if (scenario.plan) {
     for (const AssemblyStep& step : *scenario.plan) d.plan += step.form.ToString() + "\n";
   }
   d.program = ReadLines(req.program_path);

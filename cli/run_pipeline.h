@@ -47,6 +47,9 @@ struct RunRequest {
   std::vector<std::string> faults;   // as given to --inject (InjectFault)
   std::vector<std::string> params;   // NAME=VALUE, as --param
   double contact_tolerance = 0.002;  // in/rad added to predicted contact ranges
+  // The assembly plan to show in report.html (lama run writes the Assembly Planner's); empty: the
+  // scenario's `plan:`, if any.
+  std::string plan_text;
   RenderRequest render;
   // For lama montecarlo (issue #10). `scenario`: an already loaded scenario (a trial's true world,
   // perhaps changed from the file's) used instead of loading `scenario_path`, which then only

@@ -186,9 +186,16 @@ TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
   // The generated program puts the rod on the pin and the physics bears the predictions out:
   // every desired contact observed where it was predicted (17 of 20 seeds, docs/run.md).
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  for (const char* f : {"program.llama", "predictions.json", "trace.jsonl", "result.json"}) {
+  for (const char* f :
+       {"plan.sexp", "program.llama", "predictions.json", "trace.jsonl", "result.json"}) {
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   }
+  // The scenario has only a description: the Assembly Planner's plan.
+  std::ifstream plan_in(out + "/plan.sexp");
+  std::stringstream plan;
+  plan << plan_in.rdbuf();
+  EXPECT_NE(plan.str().find("(INSERT OBJ1: [PISTON-PIN]"), std::string::npos) << plan.str();
+  EXPECT_NE(plan.str().find("(UNGRASP OBJ: [ROD])"), std::string::npos) << plan.str();
   const json j = ReadJson(out + "/result.json");
   EXPECT_GT(j.at("contacts").at("predicted").get<int>(), 0);
   // Each executed motion the compiler generated carries its prediction.
