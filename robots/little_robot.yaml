@@ -37,7 +37,7 @@ sensor:                     # the force-sensing wrist (I.1) [C figures]
 parameters:                 # LLAMA's parameter table (V.3.2): newtons unless noted [C]
   detect-contact: 0.5       # the global threshold for motions that may touch something
   emergency-stop: 20.0      # the higher threshold for motions that should touch nothing
-  maintain-contact: 0.3     # MATE: keep this force against the hole's side
+  maintain-contact: 1.0     # MATE: keep this force against the hole's side (see docs/robots.md)
   landing-force: 0.5
   inserting-force: 2.0
   edge-finding-force: 0.3

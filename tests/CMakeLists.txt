@@ -105,6 +105,11 @@ lama_test(e2e_rod_on_pin_study_full_test LABEL slow
   SOURCES e2e/rod_on_pin_study_full_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_rod_on_pin_study_full_test lama)
+# The second assembly (issue #8): planned, compiled and run end to end.
+lama_test(e2e_collar_on_shaft_test LABEL e2e LABELS assembly
+  SOURCES e2e/collar_on_shaft_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(e2e_collar_on_shaft_test lama)
 # Pick and place (issue #6): grasp sets, pruning, choice, paths; Fig 4.20 (IV.8).
 lama_test(pickplace_test LABEL pickplace
   SOURCES pickplace/fig4_20_test.cc pickplace/path_test.cc pickplace/gset_test.cc
