@@ -26,8 +26,11 @@ lama_library(lama_run_pipeline SOURCES run_pipeline.cc
   DEPS lama_validation lama_sim_robot lama_render lama_goal lama_common lama_model nlohmann_json::nlohmann_json
        fmt::fmt)
 target_link_libraries(lama_run_pipeline PUBLIC lama_cli_lib)
+# The complete plan compile and run use: the scenario's, else the Assembly Planner's (#8).
+lama_library(lama_cli_complete_plan SOURCES complete_plan.cc DEPS lama_assembly lama_model lama_reader)
+target_compile_definitions(lama_cli_complete_plan PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 lama_library(lama_cli_run SOURCES cmd_run.cc
-  DEPS lama_run_pipeline lama_feedback lama_assembly CLI11::CLI11)
+  DEPS lama_run_pipeline lama_feedback lama_cli_complete_plan CLI11::CLI11)
 target_compile_definitions(lama_cli_run PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama PRIVATE lama_cli_run)
 # lama grasps, lama path (issue #6): grasp sets and collision-free paths.
@@ -35,7 +38,7 @@ target_sources(lama_cli_lib PRIVATE pickplace_io.cc cmd_grasps.cc cmd_path.cc)
 target_link_libraries(lama_cli_lib PUBLIC lama_pickplace)
 # lama compile (issue #7): the feedback planner.
 lama_library(lama_cli_compile SOURCES cmd_compile.cc
-  DEPS lama_feedback lama_llama lama_model fmt::fmt CLI11::CLI11)
+  DEPS lama_feedback lama_llama lama_model lama_cli_complete_plan fmt::fmt CLI11::CLI11)
 target_compile_definitions(lama_cli_compile PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama_cli_compile PUBLIC lama_cli_lib)
 target_link_libraries(lama PRIVATE lama_cli_compile)

@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/complete_plan.h"
 #include "cli/data_files.h"
 #include "cli/exit_codes.h"
 #include "cli/output.h"
@@ -38,10 +39,19 @@ std::string FindStrategies(const CompileOptions& opt) {
 }
 
 int RunCompile(const CompileOptions& opt) {
-  const Scenario scenario = LoadScenario(opt.scenario);
   const lama::StrategyLibrary library = lama::StrategyLibrary::LoadDirectory(FindStrategies(opt));
   const feedback::ErrorPolicy policy =
       opt.policy.empty() ? feedback::ErrorPolicy{} : feedback::LoadErrorPolicy(opt.policy);
+  // The scenario's plan, else the Assembly Planner's from its description (issue #8).
+  Scenario scenario = LoadScenario(opt.scenario);
+  try {
+    scenario = CompleteThePlan(scenario, opt.scenario, "the plan of " + opt.scenario).scenario;
+  } catch (const InfeasibleError&) {
+    // No plan: when the description's own steps fail a strategy's prerequisite, the feedback
+    // planner names it (FITS-IN, CLEARANCE); else the Assembly Planner's reason stands.
+    if (!scenario.plan) feedback::Compile(scenario, library, policy, opt.scenario);
+    throw;
+  }
   const feedback::CompileResult result = feedback::Compile(scenario, library, policy, opt.scenario);
   // The generated program must pass the checker before it is written (issue #4).
   const llama::CheckResult check = llama::ReadAndCheck(
@@ -54,7 +64,8 @@ int RunCompile(const CompileOptions& opt) {
   if (!opt.predictions.empty())
     WriteFileAtomically(opt.predictions, result.predictions.dump(2) + "\n");
   std::cout << fmt::format("compiled {} operation(s), {} motion(s) into {}\n",
-                           result.operations.size(), result.predictions["operations"].size() == 0
+                           result.predictions["operations"].size(),
+                           result.predictions["operations"].size() == 0
                                                          ? 0
                                                          : [&] {
                                                              std::size_t n = 0;

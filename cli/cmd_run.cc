@@ -11,14 +11,13 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/complete_plan.h"
 #include "cli/data_files.h"
 #include "cli/exit_codes.h"
 #include "cli/output.h"
 #include "cli/run_pipeline.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
-#include "planner/assembly/operators.h"
-#include "planner/assembly/planner.h"
 #include "planner/feedback/compiler.h"
 
 namespace lama::cli {
@@ -67,28 +66,20 @@ std::string FindStrategies(const std::string& scenario) {
 void CompileInto(RunRequest* req, const std::string& dir) {
   const Scenario scenario = LoadScenario(req->scenario_path);
   // DIR/plan.sexp: the scenario's complete plan (Fig 1.8) when it gives one, else the Assembly
-  // Planner's from its description (lama plan; exit 3 when none exists).
-  std::string plan_text;
-  if (scenario.plan) {
-    plan_text = "; the assembly plan given in " + req->scenario_path + "\n";
-    for (const AssemblyStep& st : *scenario.plan) plan_text += st.form.ToString() + "\n";
-  } else {
-    const assembly::OperatorLibrary ops = assembly::LoadOperators(
-        FindBesideScenario(req->scenario_path, "operators/assembly_operators.lisp", LAMA_DATA_DIR,
-                           "the assembly operator file"));
-    const assembly::PlanResult planned = assembly::PlanAssembly(scenario, ops);
-    if (!planned.feasible) throw InfeasibleError("no assembly plan exists: " + planned.reason);
-    plan_text = "; planned by the Assembly Planner (lama plan " + req->scenario_path + ")\n" +
-                assembly::FormatPlan(planned);
-  }
+  // Planner's from its description (lama plan; exit 3 when none exists). The program is compiled
+  // from it, so its comments name plan.sexp's lines when the planner made it.
+  const std::string plan_path = (std::filesystem::path(dir) / "plan.sexp").string();
+  const CompletePlan plan = CompleteThePlan(scenario, req->scenario_path, plan_path);
+  const std::string& plan_text = plan.text;
+  const Scenario& planned_scenario = plan.scenario;
   const StrategyLibrary library =
       StrategyLibrary::LoadDirectory(FindStrategies(req->scenario_path));
   const feedback::CompileResult compiled =
-      feedback::Compile(scenario, library, feedback::ErrorPolicy{}, req->scenario_path);
+      feedback::Compile(planned_scenario, library, feedback::ErrorPolicy{}, req->scenario_path);
   std::filesystem::create_directories(dir);
   req->program_path = (std::filesystem::path(dir) / "program.llama").string();
   req->predictions_path = (std::filesystem::path(dir) / "predictions.json").string();
-  WriteFileAtomically((std::filesystem::path(dir) / "plan.sexp").string(), plan_text);
+  WriteFileAtomically(plan_path, plan_text);
   req->plan_text = plan_text;
   WriteFileAtomically(req->program_path, compiled.program);
   WriteFileAtomically(req->predictions_path, compiled.predictions.dump(2) + "\n");

@@ -93,6 +93,8 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
       tests.push_back(GuardTest(m, direction, true));
     force = tests.size() == 1 ? tests[0] : "(AND " + fmt::format("{}", fmt::join(tests, " ")) + ")";
     force = " WITH " + force;
+  } else if (m.unguarded) {
+    force.clear();
   } else if (!m.amount_expr.empty()) {  // direction unknown at compile time: both ways
     force = fmt::format(" WHILE (AND {} {})", GuardTest(m, 1, false), GuardTest(m, -1, false));
   } else if (!m.extra_guards.empty()) {
@@ -215,6 +217,85 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
   return out;
 }
 
+namespace {
+
+// UNGRASP of the part an INSERT left in the hand (thesis I.3: the hand lets go and leaves): open
+// the fingers so that each clears its face by the uncertainty of where the part sits between them
+// (its placement in the hand, x's accuracy, g's accuracy), then rise until the finger tips are
+// above the part's top by z's accuracy and the placement's height uncertainty. Nothing may be
+// touched on the way: "emergency-stop", (COND ((CONTACT?) (ERROR))).
+std::vector<PlannedMotion> PlanUngrasp(const Scenario& scenario, const AssemblyStep& step,
+                                       int held_part, const ErrorPolicy& policy) {
+  const Placement* pl = scenario.scene.PlacementOf(held_part);
+  const Part& part = scenario.scene.part(held_part);
+  if (pl == nullptr || pl->frame != PlacementFrame::kHand)
+    throw InfeasibleError(
+        fmt::format("{}: UNGRASP of [{}]: it is not in the hand", step.loc.ToString(), part.name));
+  const RobotModel& robot = scenario.robot;
+  const double g0 = scenario.scene.hand.opening;
+  const double clear = pl->uncertainty.position_radius + robot.axis(Axis::kX).accuracy +
+                       robot.axis(Axis::kG).accuracy;
+  const double g1 = std::min(g0 + 2 * clear, robot.hand.max_opening);
+  if (g1 <= g0)
+    throw InfeasibleError(fmt::format("{}: UNGRASP of [{}]: the fingers cannot open beyond {:.4g}",
+                                      step.loc.ToString(), part.name, g0));
+  // The part's top in H (the finger tips are at z = 0).
+  double top = -1e300;
+  for (const Component& c : part.components) {
+    if (c.primitive.is_hole()) continue;
+    for (const Eigen::Vector3d& v : c.primitive.Vertices())
+      top = std::max(top, (pl->X_FP * c.X_PC * v).z());
+  }
+  const double rise = std::max(top, 0.0) + robot.axis(Axis::kZ).accuracy + pl->uncertainty.z +
+                      pl->uncertainty.position_radius;
+  const std::string label = "UNGRASP/" + part.name;
+  std::vector<PlannedMotion> out;
+  auto base = [&](const std::string& what, Axis axis) {
+    PlannedMotion m;
+    m.label = label + "/" + what;
+    m.plan_step = step.form.ToString();
+    m.plan_loc = step.loc;
+    m.strategy_loc = step.loc;
+    m.axis = axis;
+    m.expected_termination = "POSITION";
+    m.guard_parameter = "emergency-stop";
+    return m;
+  };
+  PlannedMotion open = base("OPEN", Axis::kG);
+  open.absolute = true;
+  open.start = g0;
+  open.amount = open.end = g1;
+  open.unguarded = true;
+  open.explain.push_back(fmt::format(
+      "open the fingers from {} to {} in: each clears its face by {:.4g} = placement in the hand "
+      "{:.4g} + x accuracy {:.4g} + g accuracy {:.4g}",
+      Num(g0), Num(g1), clear, pl->uncertainty.position_radius, robot.axis(Axis::kX).accuracy,
+      robot.axis(Axis::kG).accuracy));
+  PlannedMotion up = base("RISE", Axis::kZ);
+  up.amount = rise;
+  up.end = rise;
+  up.explain.push_back(fmt::format(
+      "rise {} in: the part's top is {:.4g} above the finger tips; + z accuracy {:.4g} + the "
+      "placement's uncertainty {:.4g} (height) and {:.4g}",
+      Num(rise), std::max(top, 0.0), robot.axis(Axis::kZ).accuracy, pl->uncertainty.z,
+      pl->uncertainty.position_radius));
+  for (PlannedMotion* m : {&open, &up}) {
+    ErrorQuestion q;
+    q.motion = m->label;
+    q.kind = "accidental-contact";
+    q.question = fmt::format(
+        "{} should touch nothing; if it stops on a contact: ignore, fatal, "
+        "or correct?",
+        m->label);
+    policy.Decide(&q, "");
+    m->questions.push_back(q);
+    out.push_back(std::move(*m));
+  }
+  return out;
+}
+
+}  // namespace
+
 CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                       const ErrorPolicy& policy, const std::string& scenario_name) {
   CompileResult result;
@@ -227,15 +308,78 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       scenario_name);
   int line = 3;
   nlohmann::json ops = nlohmann::json::array();
+  // The motions' code and their predictions (docs/predictions.md).
+  auto emit = [&](std::size_t i, const std::vector<PlannedMotion>& planned) {
+    nlohmann::json motions = nlohmann::json::array();
+    for (const PlannedMotion& m : planned) {
+      int motion_line = 0;
+      const std::string code = GenerateMotion(m, &line, &motion_line);
+      text += code;
+      for (const std::string& why : m.explain) result.explain.push_back(m.label + ": " + why);
+      for (const ErrorQuestion& q : m.questions) result.questions.push_back(q);
+      if (m.expected_termination.empty()) continue;  // SETQ
+      nlohmann::json mj;
+      mj["label"] = m.label;
+      mj["plan_step"] = {
+          {"index", i + 1}, {"form", m.plan_step}, {"location", LocJson(m.plan_loc)}};
+      mj["strategy_step"] = LocJson(m.strategy_loc);
+      mj["program_line"] = motion_line;
+      mj["axis"] = std::string(AxisName(m.axis));
+      mj["command"] = m.absolute ? "MOVE" : "CHANGE";
+      mj["start"] = std::round(m.start * 1e5) / 1e5;
+      mj["end"] = m.amount_expr.empty() ? nlohmann::json(std::round(m.end * 1e5) / 1e5)
+                                        : nlohmann::json(m.amount_expr);
+      mj["guard"] = {{"kind", m.unguarded ? "NONE"
+                              : m.with    ? "WITH"
+                                          : "WHILE"},
+                     {"parameter", m.unguarded ? "" : m.guard_parameter}};
+      if (m.step > 0) mj["step"] = m.step;  // repeated in steps: judged by its last execution
+      mj["expected_termination"] = m.expected_termination;
+      mj["must_contact"] = m.must_contact;
+      nlohmann::json cs = nlohmann::json::array();
+      for (const PredictedContact& c : m.contacts) cs.push_back(ContactJson(c));
+      mj["contacts"] = cs;
+      motions.push_back(mj);
+    }
+    return motions;
+  };
+  int in_hand = -1;  // the part the last INSERT left in the hand
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const AssemblyStep& step = steps[i];
+    if (step.op == "UNGRASP" && in_hand >= 0) {
+      const sexpr::Node* obj = step.Arg("OBJ");
+      const std::string held = scenario.scene.part(in_hand).name;
+      if (obj == nullptr || !obj->IsList() || obj->size() < 1 || !(*obj)[0].IsSymbol() ||
+          scenario.scene.FindPart((*obj)[0].text) != in_hand)
+        throw InfeasibleError(fmt::format("{}: plan step {} ungrasps {}, but the hand holds [{}]",
+                                          step.loc.ToString(), i + 1,
+                                          obj ? obj->ToString() : "nothing", held));
+      std::string block = fmt::format(
+          "\n;;; "
+          "---------------------------------------------------------------------------------\n"
+          ";;; Plan step {}: {}  ({})\n;;; The hand lets go of [{}] and leaves it where the "
+          "INSERT put it (LOCAL-REF as before).\n",
+          i + 1, step.form.ToString(), step.loc.ToString(), held);
+      line += static_cast<int>(std::count(block.begin(), block.end(), '\n'));
+      text += block;
+      nlohmann::json oj;
+      oj["plan_step"] = step.form.ToString();
+      oj["strategy"] = "UNGRASP";
+      oj["held"] = held;
+      oj["motions"] = emit(i, PlanUngrasp(scenario, step, in_hand, policy));
+      ops.push_back(oj);
+      in_hand = -1;
+      continue;
+    }
     if (step.op != "INSERT")
       throw std::runtime_error(fmt::format(
-          "{}: plan step {} ({}) needs grasp sets and paths from the pick-and-place planner "
-          "(issue #6), which the feedback planner does not have yet; only INSERT steps compile",
+          "{}: plan step {} ({}) is not compiled yet: the feedback planner compiles INSERT steps, "
+          "and UNGRASP of the part an INSERT left in the hand (GRASP and the vise operations "
+          "wait on issue #7)",
           step.loc.ToString(), i + 1, step.op));
     OperationPlan op = PlanPegInHole(scenario, library, step, step.op, policy);
     const InsertSetup& s = op.setup;
+    in_hand = s.held_part;
     const Eigen::Vector3d o = s.X_WLocal.translation();
     std::string block = fmt::format(
         "\n;;; ---------------------------------------------------------------------------------\n"
@@ -256,34 +400,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                          Num(o.x()), Num(o.y()), Num(o.z()), ToDegrees(s.yaw) + 0.0);
     line += static_cast<int>(std::count(block.begin(), block.end(), '\n'));
     text += block;
-    nlohmann::json motions = nlohmann::json::array();
-    for (const PlannedMotion& m : op.motions) {
-      int motion_line = 0;
-      const std::string code = GenerateMotion(m, &line, &motion_line);
-      text += code;
-      for (const std::string& why : m.explain) result.explain.push_back(m.label + ": " + why);
-      for (const ErrorQuestion& q : m.questions) result.questions.push_back(q);
-      if (m.expected_termination.empty()) continue;  // SETQ
-      nlohmann::json mj;
-      mj["label"] = m.label;
-      mj["plan_step"] = {
-          {"index", i + 1}, {"form", m.plan_step}, {"location", LocJson(m.plan_loc)}};
-      mj["strategy_step"] = LocJson(m.strategy_loc);
-      mj["program_line"] = motion_line;
-      mj["axis"] = std::string(AxisName(m.axis));
-      mj["command"] = m.absolute ? "MOVE" : "CHANGE";
-      mj["start"] = std::round(m.start * 1e5) / 1e5;
-      mj["end"] = m.amount_expr.empty() ? nlohmann::json(std::round(m.end * 1e5) / 1e5)
-                                        : nlohmann::json(m.amount_expr);
-      mj["guard"] = {{"kind", m.with ? "WITH" : "WHILE"}, {"parameter", m.guard_parameter}};
-      if (m.step > 0) mj["step"] = m.step;  // repeated in steps: judged by its last execution
-      mj["expected_termination"] = m.expected_termination;
-      mj["must_contact"] = m.must_contact;
-      nlohmann::json cs = nlohmann::json::array();
-      for (const PredictedContact& c : m.contacts) cs.push_back(ContactJson(c));
-      mj["contacts"] = cs;
-      motions.push_back(mj);
-    }
+    nlohmann::json motions = emit(i, op.motions);
     nlohmann::json oj;
     oj["plan_step"] = step.form.ToString();
     oj["strategy"] = op.strategy;

@@ -72,6 +72,7 @@ struct PlannedMotion {
   std::vector<std::string> extra_guards;
   // > 0: the motion is made in steps of this size (in) until a contact or its end, a PROG loop:
   // LLAMA gives no speed, and a force move must be as slow as the servos that comply with it.
+  bool unguarded = false;  // no force test (opening the fingers: G has no force channel)
   double step = 0.0;
   double resolution = 0.0;    // the axis's resolution (in), where the steps stop short of the end
   bool must_contact = false;  // a desired contact is the goal: (T (ERROR)) if it is missed

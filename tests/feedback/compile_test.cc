@@ -252,13 +252,18 @@ TEST(FeedbackCompileTest, AClearanceBeyondThePreReqIsInfeasible) {
 //   build/release/lama compile scenarios/rod_on_pin.yaml -o tests/feedback/golden/rod_on_pin.llama
 //     --predictions tests/feedback/golden/rod_on_pin.predictions.json
 TEST(FeedbackCompileTest, GoldenProgramAndPredictions) {
-  // Paths relative to the source directory, as the regeneration command names them.
-  fs::current_path(LAMA_SOURCE_DIR);
-  const Scenario scenario = LoadScenario("scenarios/rod_on_pin.yaml");
-  const CompileResult r = Compile(scenario, StrategyLibrary::LoadDirectory("scenarios/strategies"),
-                                  {}, "scenarios/rod_on_pin.yaml");
-  EXPECT_EQ(r.program, ReadFile(Src("tests/feedback/golden/rod_on_pin.llama")));
-  EXPECT_EQ(r.predictions.dump(2) + "\n",
+  // `lama compile` as the regeneration command runs it (docs/strategies.md): the scenario has
+  // only a description, so the Assembly Planner completes it (INSERT, UNGRASP) first.
+  const fs::path dir = fs::temp_directory_path() / "lama_feedback_golden";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const testing::CliResult r =
+      testing::RunLama({"compile", "scenarios/rod_on_pin.yaml", "-o", (dir / "p.llama").string(),
+                        "--predictions", (dir / "p.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile((dir / "p.llama").string()),
+            ReadFile(Src("tests/feedback/golden/rod_on_pin.llama")));
+  EXPECT_EQ(ReadFile((dir / "p.json").string()),
             ReadFile(Src("tests/feedback/golden/rod_on_pin.predictions.json")));
 }
 
