@@ -280,15 +280,7 @@ std::vector<PlannedMotion> PlanUngrasp(const Scenario& scenario, const AssemblyS
       Num(rise), std::max(top, 0.0), robot.axis(Axis::kZ).accuracy, pl->uncertainty.z,
       pl->uncertainty.position_radius));
   for (PlannedMotion* m : {&open, &up}) {
-    ErrorQuestion q;
-    q.motion = m->label;
-    q.kind = "accidental-contact";
-    q.question = fmt::format(
-        "{} should touch nothing; if it stops on a contact: ignore, fatal, "
-        "or correct?",
-        m->label);
-    policy.Decide(&q, "");
-    m->questions.push_back(q);
+    m->questions.push_back(policy.TouchNothing(m->label));
     out.push_back(std::move(*m));
   }
   return out;

@@ -111,4 +111,14 @@ ErrorPolicy LoadErrorPolicyText(const std::string& text, const std::string& name
   return Parse(yaml::LoadText(text, name));
 }
 
+ErrorQuestion ErrorPolicy::TouchNothing(const std::string& motion) const {
+  ErrorQuestion q;
+  q.motion = motion;
+  q.kind = "accidental-contact";
+  q.question = fmt::format(
+      "{} should touch nothing; if it stops on a contact: ignore, fatal, or correct?", motion);
+  Decide(&q, "");
+  return q;
+}
+
 }  // namespace lama::feedback

@@ -31,6 +31,9 @@ struct ErrorPolicy {
   // Decides `q` (fills decision, action, rule) for a contact with `world_part` ("" for a missed
   // contact).
   void Decide(ErrorQuestion* q, const std::string& world_part) const;
+  // The question for a motion that should touch nothing (V.3.2: (COND ((CONTACT?) (ERROR)))),
+  // decided.
+  ErrorQuestion TouchNothing(const std::string& motion) const;
 };
 
 // Reads a policy file; malformed files are InputErrors at file:line:col.

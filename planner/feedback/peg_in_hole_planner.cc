@@ -190,17 +190,8 @@ class Planner {
       policy_.Decide(&q, c.world.part);
       m->questions.push_back(q);
     }
-    if (m->contacts.empty() || !any_contact_expected) {
-      ErrorQuestion q;
-      q.motion = m->label;
-      q.kind = "accidental-contact";
-      q.question = fmt::format(
-          "{} should touch nothing; if it stops on a contact: ignore, fatal, or "
-          "correct?",
-          m->label);
-      policy_.Decide(&q, "");
-      m->questions.push_back(q);
-    }
+    if (m->contacts.empty() || !any_contact_expected)
+      m->questions.push_back(policy_.TouchNothing(m->label));
     if (m->must_contact) {
       ErrorQuestion q;
       q.motion = m->label;
