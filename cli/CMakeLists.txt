@@ -43,7 +43,9 @@ target_compile_definitions(lama_cli_compile PRIVATE LAMA_DATA_DIR="${PROJECT_SOU
 target_link_libraries(lama_cli_compile PUBLIC lama_cli_lib)
 target_link_libraries(lama PRIVATE lama_cli_compile)
 # lama montecarlo and lama merge (issue #10): Monte-Carlo studies on the run pipeline.
-lama_library(lama_cli_montecarlo SOURCES cmd_montecarlo.cc DEPS lama_montecarlo CLI11::CLI11)
+lama_library(lama_cli_montecarlo SOURCES cmd_montecarlo.cc
+  DEPS lama_montecarlo lama_feedback lama_cli_complete_plan CLI11::CLI11)
+target_compile_definitions(lama_cli_montecarlo PRIVATE LAMA_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lama PRIVATE lama_cli_montecarlo)
 # lama plan (issue #8): the assembly planner.
 lama_library(lama_cli_plan SOURCES cmd_plan.cc

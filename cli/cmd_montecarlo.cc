@@ -5,7 +5,8 @@
 // lama merge DIR... --out DIR: the shards of a run combined into the files a single run writes.
 //
 // Exit codes: 0 every trial of the shard is recorded (whatever their success); 1 a worker stopped
-// (the finished trials are kept: rerun to resume); 2 bad input; 3 an arm has no program.
+// (the finished trials are kept: rerun to resume); 2 bad input; 3 no plan or program exists for
+// an arm (without --program the scenario's plan is compiled, as lama compile does).
 
 #include <fmt/format.h>
 
@@ -13,16 +14,53 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/complete_plan.h"
+#include "cli/data_files.h"
 #include "cli/exit_codes.h"
+#include "cli/output.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "montecarlo/export.h"
 #include "montecarlo/runner.h"
+#include "planner/feedback/compiler.h"
 
 namespace lama::cli {
 namespace {
 
 namespace mc = lama::montecarlo;
+
+// The arms' program files; an arm without one runs the scenario's complete plan compiled by the
+// feedback planner, as `lama compile` does, for each world the runner asks about (once when only
+// the execution varies, per trial when the parts do).
+class CompiledPlans : public mc::ProgramSource {
+ public:
+  mc::TrialProgram Program(const mc::Arm& arm, const Scenario& scenario,
+                           const std::string& work_dir) override {
+    if (!arm.program_path.empty()) return mc::TrialProgram{arm.program_path, arm.predictions_path};
+    const StrategyLibrary library = StrategyLibrary::LoadDirectory(
+        FindBesideScenario(scenario.file, "strategies", LAMA_DATA_DIR, "the strategy library"));
+    // Named by the arm and a hash of the world's plan text and program, beside the workers'
+    // directories: the same program has the same path in every worker, so a failing statement's
+    // location (trials.csv) does not depend on --jobs.
+    const std::filesystem::path dir = std::filesystem::path(work_dir).parent_path() / "compiled";
+    const CompletePlan plan =
+        CompleteThePlan(scenario, scenario.file, "the plan of " + scenario.file);
+    const feedback::CompileResult c =
+        feedback::Compile(plan.scenario, library, feedback::ErrorPolicy{}, scenario.file);
+    const std::string base =
+        (dir / fmt::format("{}_{:016x}", arm.name.empty() ? "compiled" : arm.name,
+                           std::hash<std::string>{}(c.program)))
+            .string();
+    std::filesystem::create_directories(dir);
+    WriteFileAtomically(base + ".plan.sexp", plan.text);
+    WriteFileAtomically(base + ".llama", c.program);
+    WriteFileAtomically(base + ".predictions.json", c.predictions.dump(2) + "\n");
+    return mc::TrialProgram{base + ".llama", base + ".predictions.json"};
+  }
+  std::string Describe() const override {
+    return "the arms' program files, else the plan compiled by lama compile";
+  }
+};
 
 struct MonteCarloCliOptions {
   std::string scenario;
@@ -79,7 +117,7 @@ int RunMonteCarlo(MonteCarloCliOptions& opt) {
   if (!opt.shard.empty()) opt.run.shard = mc::ParseShard(opt.shard);
   if (opt.run.jobs < 0) throw InputError(SourceLocation{"--jobs"}, "expected a number >= 0");
   opt.run.progress = !opt.json;
-  mc::GivenPrograms programs;
+  CompiledPlans programs;
   const mc::RunReport r = mc::RunStudy(study, programs, opt.run);
   if (opt.json) {
     std::cout << r.summary.dump(2) << "\n";
@@ -108,7 +146,7 @@ void RegisterMonteCarlo(CLI::App& app, Runner* run) {
   cmd->add_option("SCENARIO", opt->scenario, "scenario YAML file (or --study)");
   cmd->add_option("--program", opt->program,
                   "the LLAMA program of every trial (of the study's arms that name none); "
-                  "required until lama compile exists");
+                  "default: the scenario's plan compiled as by lama compile");
   cmd->add_option("--predictions", opt->predictions, "predictions.json of the program");
   cmd->add_option("--study", opt->study, "a study file: grid and arms (docs/montecarlo.md)");
   opt->trials_opt =

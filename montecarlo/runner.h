@@ -11,8 +11,8 @@
 //
 // The plan seam: a ProgramSource gives each arm's program. When nothing varies the geometry it is
 // asked once per arm (plan and compile once); when a trial's parts differ (clearance) it is asked
-// for every trial with that trial's world (re-plan per trial). Today's source is the arm's given
-// program file; `lama compile` (issue #7) plugs in here as another ProgramSource.
+// for every trial with that trial's world (re-plan per trial). GivenPrograms is the arms' program
+// files; `lama montecarlo` (cli/cmd_montecarlo.cc) compiles the plan for an arm without one.
 
 #include <cstdint>
 #include <memory>

@@ -241,6 +241,21 @@ TEST(MonteCarloCli, StudyWithArmsAndGrid) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(seeds[i], seeds[i + 3]);
 }
 
+TEST(MonteCarloCli, WithoutAProgramThePlanIsCompiledOnce) {
+  const std::string out = Out("compiled");
+  const CliResult r =
+      RunLama({"montecarlo", kScenario, "--trials", "4", "--jobs", "2", "--out", out, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json summary = json::parse(r.out);
+  EXPECT_EQ(summary.at("trials").get<int>(), 4);
+  EXPECT_GE(summary.at("successes").get<int>(), 2);  // 19 of 20 seeds in docs/run.md
+  // One program for every worker: nothing varies the parts.
+  int programs = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(out) / "compiled"))
+    programs += e.path().extension() == ".llama" ? 1 : 0;
+  EXPECT_EQ(programs, 1);
+}
+
 TEST(MonteCarloCli, BadInputIsExit2WithAMessage) {
   const std::string out = Out("bad");
   auto run = [&](std::vector<std::string> extra) {
@@ -258,9 +273,11 @@ TEST(MonteCarloCli, BadInputIsExit2WithAMessage) {
   r = run({"--shard", "2/2"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--shard"), std::string::npos) << r.err;
-  r = RunLama({"montecarlo", kScenario, "--trials", "1", "--out", out});
-  EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("lama compile"), std::string::npos) << r.err;
+  // No plan exists (tests/data/assembly: neither part can be held or clamped): exit 3.
+  r = RunLama({"montecarlo", "tests/data/assembly/impossible.yaml", "--trials", "1", "--out",
+               Out("impossible")});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("no assembly plan exists"), std::string::npos) << r.err;
   r = RunLama({"montecarlo", kScenario, "--program", "tests/data/bad/nowhere.llama", "--out", out});
   EXPECT_EQ(r.exit_code, 2);
   // A directory holding another run is not overwritten.
