@@ -184,7 +184,7 @@ TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
   const std::string out = OutDir("compiled");
   CliResult r = RunLama({"run", kScenario, "--out", out, "--json", "--seed", "1"});
   // The generated program puts the rod on the pin and the physics bears the predictions out:
-  // every desired contact observed where it was predicted (17 of 20 seeds, docs/run.md).
+  // every desired contact observed where it was predicted (19 of 20 seeds, docs/run.md).
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   for (const char* f :
        {"plan.sexp", "program.llama", "predictions.json", "trace.jsonl", "result.json"}) {
