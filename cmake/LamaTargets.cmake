@@ -32,6 +32,15 @@ function(lama_test name)
                                              LAMA_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABEL};${ARG_LABELS}"
     DISCOVERY_TIMEOUT 60)
+  # The labels are set by a script ctest includes after the discovered tests: gtest_discover_tests'
+  # PROPERTIES passes only the first element of a list value (LABELS "a;b" became LABELS a b, so
+  # every label after the first was lost).
+  set(labels ${ARG_LABEL} ${ARG_LABELS})
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${script}"
+       "foreach(t IN LISTS ${name}_TESTS)\n"
+       "  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"${labels}\")\n"
+       "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
