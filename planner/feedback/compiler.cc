@@ -8,6 +8,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
+#include "planner/feedback/pick_place_steps.h"
 
 namespace lama::feedback {
 namespace {
@@ -217,77 +218,6 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
   return out;
 }
 
-namespace {
-
-// UNGRASP of the part an INSERT left in the hand (thesis I.3: the hand lets go and leaves): open
-// the fingers so that each clears its face by the uncertainty of where the part sits between them
-// (its placement in the hand, x's accuracy, g's accuracy), then rise until the finger tips are
-// above the part's top by z's accuracy and the placement's height uncertainty. Nothing may be
-// touched on the way: "emergency-stop", (COND ((CONTACT?) (ERROR))).
-std::vector<PlannedMotion> PlanUngrasp(const Scenario& scenario, const AssemblyStep& step,
-                                       int held_part, const ErrorPolicy& policy) {
-  const Placement* pl = scenario.scene.PlacementOf(held_part);
-  const Part& part = scenario.scene.part(held_part);
-  if (pl == nullptr || pl->frame != PlacementFrame::kHand)
-    throw InfeasibleError(
-        fmt::format("{}: UNGRASP of [{}]: it is not in the hand", step.loc.ToString(), part.name));
-  const RobotModel& robot = scenario.robot;
-  const double g0 = scenario.scene.hand.opening;
-  const double clear = pl->uncertainty.position_radius + robot.axis(Axis::kX).accuracy +
-                       robot.axis(Axis::kG).accuracy;
-  const double g1 = std::min(g0 + 2 * clear, robot.hand.max_opening);
-  if (g1 <= g0)
-    throw InfeasibleError(fmt::format("{}: UNGRASP of [{}]: the fingers cannot open beyond {:.4g}",
-                                      step.loc.ToString(), part.name, g0));
-  // The part's top in H (the finger tips are at z = 0).
-  double top = -1e300;
-  for (const Component& c : part.components) {
-    if (c.primitive.is_hole()) continue;
-    for (const Eigen::Vector3d& v : c.primitive.Vertices())
-      top = std::max(top, (pl->X_FP * c.X_PC * v).z());
-  }
-  const double rise = std::max(top, 0.0) + robot.axis(Axis::kZ).accuracy + pl->uncertainty.z +
-                      pl->uncertainty.position_radius;
-  const std::string label = "UNGRASP/" + part.name;
-  std::vector<PlannedMotion> out;
-  auto base = [&](const std::string& what, Axis axis) {
-    PlannedMotion m;
-    m.label = label + "/" + what;
-    m.plan_step = step.form.ToString();
-    m.plan_loc = step.loc;
-    m.strategy_loc = step.loc;
-    m.axis = axis;
-    m.expected_termination = "POSITION";
-    m.guard_parameter = "emergency-stop";
-    return m;
-  };
-  PlannedMotion open = base("OPEN", Axis::kG);
-  open.absolute = true;
-  open.start = g0;
-  open.amount = open.end = g1;
-  open.unguarded = true;
-  open.explain.push_back(fmt::format(
-      "open the fingers from {} to {} in: each clears its face by {:.4g} = placement in the hand "
-      "{:.4g} + x accuracy {:.4g} + g accuracy {:.4g}",
-      Num(g0), Num(g1), clear, pl->uncertainty.position_radius, robot.axis(Axis::kX).accuracy,
-      robot.axis(Axis::kG).accuracy));
-  PlannedMotion up = base("RISE", Axis::kZ);
-  up.amount = rise;
-  up.end = rise;
-  up.explain.push_back(fmt::format(
-      "rise {} in: the part's top is {:.4g} above the finger tips; + z accuracy {:.4g} + the "
-      "placement's uncertainty {:.4g} (height) and {:.4g}",
-      Num(rise), std::max(top, 0.0), robot.axis(Axis::kZ).accuracy, pl->uncertainty.z,
-      pl->uncertainty.position_radius));
-  for (PlannedMotion* m : {&open, &up}) {
-    m->questions.push_back(policy.TouchNothing(m->label));
-    out.push_back(std::move(*m));
-  }
-  return out;
-}
-
-}  // namespace
-
 CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                       const ErrorPolicy& policy, const std::string& scenario_name) {
   CompileResult result;
@@ -335,43 +265,84 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
     }
     return motions;
   };
-  int in_hand = -1;  // the part the last INSERT left in the hand
+  // The plan's state, step by step (pick_place_steps.h).
+  PlanState state = InitialPlanState(scenario);
+  bool table_frame = false;  // LOCAL-REF is T
+  auto header = [&](std::size_t i, const AssemblyStep& step, const std::vector<std::string>& notes,
+                    const std::string& what) {
+    std::string block = fmt::format(
+        "\n;;; "
+        "---------------------------------------------------------------------------------\n"
+        ";;; Plan step {}: {}  ({})\n;;; {}\n",
+        i + 1, step.form.ToString(), step.loc.ToString(), what);
+    for (const std::string& n : notes) block += ";;; " + n + "\n";
+    line += static_cast<int>(std::count(block.begin(), block.end(), '\n'));
+    text += block;
+  };
+  auto table_ref = [&] {
+    if (table_frame) return;
+    const std::string t = "(SETQ LOCAL-REF (REF (INCH (0. 0. 0.)) (DEGREE (0. 0. 0.)) TABLE))\n";
+    text += t;
+    ++line;
+    table_frame = true;
+  };
+  auto pick_place = [&](std::size_t i, const AssemblyStep& step, StepPlan sp,
+                        const std::string& what) {
+    header(i, step, sp.notes, what);
+    if (!sp.motions.empty()) table_ref();
+    nlohmann::json oj;
+    oj["plan_step"] = step.form.ToString();
+    oj["strategy"] = step.op;
+    if (!sp.info.is_null()) oj["state"] = sp.info;
+    oj["motions"] = emit(i, sp.motions);
+    ops.push_back(oj);
+  };
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const AssemblyStep& step = steps[i];
-    if (step.op == "UNGRASP" && in_hand >= 0) {
-      const sexpr::Node* obj = step.Arg("OBJ");
-      const std::string held = scenario.scene.part(in_hand).name;
-      if (obj == nullptr || !obj->IsList() || obj->size() < 1 || !(*obj)[0].IsSymbol() ||
-          scenario.scene.FindPart((*obj)[0].text) != in_hand)
-        throw InfeasibleError(fmt::format("{}: plan step {} ungrasps {}, but the hand holds [{}]",
-                                          step.loc.ToString(), i + 1,
-                                          obj ? obj->ToString() : "nothing", held));
-      std::string block = fmt::format(
-          "\n;;; "
-          "---------------------------------------------------------------------------------\n"
-          ";;; Plan step {}: {}  ({})\n;;; The hand lets go of [{}] and leaves it where the "
-          "INSERT put it (LOCAL-REF as before).\n",
-          i + 1, step.form.ToString(), step.loc.ToString(), held);
-      line += static_cast<int>(std::count(block.begin(), block.end(), '\n'));
-      text += block;
-      nlohmann::json oj;
-      oj["plan_step"] = step.form.ToString();
-      oj["strategy"] = "UNGRASP";
-      oj["held"] = held;
-      oj["motions"] = emit(i, PlanUngrasp(scenario, step, in_hand, policy));
-      ops.push_back(oj);
-      in_hand = -1;
+    const AssemblyStep* next = i + 1 < steps.size() ? &steps[i + 1] : nullptr;
+    if (step.op == "GRASP") {
+      StepPlan sp = PlanGraspStep(&state, scenario, step, next, policy);
+      pick_place(i, step, std::move(sp),
+                 "The hand picks the part up (thesis ch. IV: grasp, path).");
+      continue;
+    }
+    if (step.op == "PLACE-IN-VISE") {
+      StepPlan sp = PlanPlaceInViseStep(&state, scenario, step, policy);
+      pick_place(i, step, std::move(sp), "The part is clamped in the vise's jaws.");
+      continue;
+    }
+    if (step.op == "UNGRASP") {
+      StepPlan sp = PlanUngraspStep(&state, scenario, step, policy);
+      pick_place(i, step, std::move(sp), "The hand lets go and leaves the part where it is.");
+      continue;
+    }
+    if (step.op == "REMOVE-FROM-VISE") {
+      StepPlan sp = PlanRemoveFromViseStep(&state, scenario, step, policy);
+      pick_place(i, step, std::move(sp), "The jaws open and the hand lifts what they held out.");
       continue;
     }
     if (step.op != "INSERT")
       throw std::runtime_error(fmt::format(
-          "{}: plan step {} ({}) is not compiled yet: the feedback planner compiles INSERT steps, "
-          "and UNGRASP of the part an INSERT left in the hand (GRASP and the vise operations "
-          "wait on issue #7)",
+          "{}: plan step {} ({}) is not compiled yet: the feedback planner compiles GRASP, "
+          "PLACE-IN-VISE, INSERT, UNGRASP and REMOVE-FROM-VISE (PUSH-INTO waits on issue #7)",
           step.loc.ToString(), i + 1, step.op));
-    OperationPlan op = PlanPegInHole(scenario, library, step, step.op, policy);
+    {
+      StepPlan approach = PlanInsertApproach(&state, scenario, step, policy);
+      if (!approach.motions.empty()) {
+        table_ref();
+        approach.notes.insert(approach.notes.begin(),
+                              "The transfer to the insertion's start (IV.7).");
+        header(i, step, approach.notes, "Approach.");
+        nlohmann::json oj;
+        oj["plan_step"] = step.form.ToString();
+        oj["strategy"] = "APPROACH";
+        oj["motions"] = emit(i, approach.motions);
+        ops.push_back(oj);
+      }
+    }
+    const Scenario here = ScenarioAt(scenario, state);
+    OperationPlan op = PlanPegInHole(here, library, step, step.op, policy);
     const InsertSetup& s = op.setup;
-    in_hand = s.held_part;
     const Eigen::Vector3d o = s.X_WLocal.translation();
     std::string block = fmt::format(
         "\n;;; ---------------------------------------------------------------------------------\n"
@@ -390,6 +361,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
         s.fixed().part_name, ToDegrees(s.yaw) + 0.0, s.fixed().part_name);
     block += fmt::format("(SETQ LOCAL-REF (REF (INCH ({} {} {})) (DEGREE (0. 0. {:.4g})) TABLE))\n",
                          Num(o.x()), Num(o.y()), Num(o.z()), ToDegrees(s.yaw) + 0.0);
+    table_frame = false;
     line += static_cast<int>(std::count(block.begin(), block.end(), '\n'));
     text += block;
     nlohmann::json motions = emit(i, op.motions);
@@ -405,6 +377,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                          {"angle", s.uncertainty.angle}};
     oj["motions"] = motions;
     ops.push_back(oj);
+    AfterInsert(&state, op);
     result.operations.push_back(std::move(op));
   }
   nlohmann::json qs = nlohmann::json::array();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 
 #include "engine/common/error.h"
 #include "engine/common/text.h"
@@ -608,6 +609,91 @@ class Planner {
     out_->motions.push_back(std::move(m));
   }
 
+  // A push to its end (m.end) WITH the strategy's force servos and the inserting force.
+  static void PushWith(const MotionSpec& spec, PlannedMotion* m) {
+    m->absolute = true;
+    m->amount = m->end;
+    m->with = true;
+    m->guard_parameter = "inserting-force";
+    if (spec.force) {
+      std::vector<const sexpr::Node*> tests;
+      Heads(*spec.force, &tests);
+      for (const sexpr::Node* t : tests) m->servos.push_back(t->ToString());
+    }
+  }
+
+  // (PARTLY (FITS-IN OBJ1 OBJ2) DEPTH) in the plan step's SUCH-THAT: the depth (in) the peg goes
+  // into the hole (thesis Fig 1.8's 0.25), or nothing.
+  std::optional<double> PartlyDepth() const {
+    const sexpr::Node* st = step_.Arg("SUCH-THAT");
+    if (st == nullptr) return std::nullopt;
+    std::vector<const sexpr::Node*> forms;
+    if (st->Head() == "AND") {
+      for (std::size_t i = 1; i < st->size(); ++i) forms.push_back(&(*st)[i]);
+    } else {
+      forms.push_back(st);
+    }
+    for (const sexpr::Node* f : forms) {
+      if (f->Head() != "PARTLY" || f->size() < 2) continue;
+      if (f->size() < 3)
+        throw InfeasibleError(fmt::format(
+            "{}: {} gives no depth: the feedback planner needs (PARTLY (FITS-IN ...) DEPTH), "
+            "DEPTH in inches",
+            f->loc.ToString(), f->ToString()));
+      if (!(*f)[2].IsNumber() || (*f)[2].number <= 0)
+        throw InputError((*f)[2].loc, "PARTLY: expected a positive depth in inches");
+      return (*f)[2].number;
+    }
+    return std::nullopt;
+  }
+
+  // A partial insertion: the push goes until the moving cylinder's leading mouth is `depth` past
+  // the fixed one's face - its center at depth - half - and must meet nothing on the way.
+  void PlanPartlyPush(const ExpandedStep& e, const MotionSpec& spec, PlannedMotion* mp,
+                      std::vector<PredictedContact> all, double half, double depth) {
+    PlannedMotion& m = *mp;
+    const double overlap_max = std::min(Fixed().length, Moving().length);
+    if (depth > overlap_max)
+      throw InfeasibleError(fmt::format(
+          "{}: (PARTLY ... {:.4g}) cannot hold: [{} {}] is {:.4g} in long and [{} {}] {:.4g} in",
+          e.step->loc.ToString(), depth, Fixed().part_name, Fixed().component_name, Fixed().length,
+          Moving().part_name, Moving().component_name, Moving().length));
+    const double E = mated_ ? scenario_.robot.axis(Axis::kX).accuracy : Lateral();
+    const double x_end = depth - half;
+    for (PredictedContact& c : all) c.axis_range = c.axis_range.Dilated(E - sim_.sampling.lateral);
+    if (!all.empty() && all.front().axis_range.lo <= x_end + E)
+      throw InfeasibleError(fmt::format(
+          "{}: {} meets {} at x in [{}, {}], before the partial depth {:.4g} (center at {})",
+          e.step->loc.ToString(), e.Label(), all.front().world.ToString(),
+          Num(all.front().axis_range.lo), Num(all.front().axis_range.hi), depth, Num(x_end)));
+    m.end = x_end;
+    m.expected_termination = "POSITION";
+    m.explain.push_back(fmt::format(
+        "PARTLY {:.4g}: the push goes to {} (the leading mouth {:.4g} past the face: center = "
+        "depth - half the length {:.4g}); nothing is met before {}",
+        depth, Num(x_end), depth, half,
+        all.empty() ? std::string("the end") : Num(all.front().axis_range.lo)));
+    PushWith(spec, &m);
+    const double jam_depth = 2 * setup_.radial_clearance / std::max(setup_.uncertainty.angle, 1e-9);
+    if (jam_depth < depth) m.servos.push_back("(RFORCE = 0.)");
+    // The hole slides along the peg, touching its side all the way (that is the fit, not an
+    // accident): the test is where the push ended. Short of the depth by more than x's accuracy
+    // and resolution, it stuck.
+    const double tol =
+        scenario_.robot.axis(Axis::kX).accuracy + 2 * scenario_.robot.axis(Axis::kX).resolution;
+    m.expected_termination = "POSITION";
+    m.after.push_back(fmt::format(
+        "(COND ((< (GETMF 'XPOS) {}) (ERROR \"{}: stuck short of the depth\" (GETMF 'XPOS))))",
+        Num(x_end - tol), m.label));
+    m.explain.push_back(fmt::format(
+        "it may end by TIME against the fit's friction; the reading must be within {:.4g} of {} "
+        "(x accuracy + 2 x resolution)",
+        tol, Num(x_end)));
+    m.guard_parameter = "inserting-force";
+    pos_.x() = m.end;
+    out_->motions.push_back(std::move(m));
+  }
+
   void PlanPush(const ExpandedStep& e, const MotionSpec& spec) {
     PlannedMotion m = NewMotion(e, Axis::kX);
     const double search = Fixed().length + Moving().length;
@@ -616,6 +702,11 @@ class Planner {
     // FITS-IN: the whole moving cylinder on the fixed one, from the face at x = 0 to its length.
     const double half = 0.5 * Moving().length;
     const Interval fits(half, Fixed().length - half);
+    const std::optional<double> partly = PartlyDepth();
+    if (partly) {
+      PlanPartlyPush(e, spec, &m, all, half, *partly);
+      return;
+    }
     if (fits.IsEmpty())
       throw InfeasibleError(
           fmt::format("{}: (FITS-IN PEG HOLE) cannot hold: [{}] is {:.4g} in "
@@ -650,15 +741,7 @@ class Planner {
       m.explain.push_back(
           fmt::format("nothing stops the push: it goes to {} where FITS-IN holds", Num(m.end)));
     }
-    m.absolute = true;
-    m.amount = m.end;
-    m.with = true;
-    m.guard_parameter = "inserting-force";
-    if (spec.force) {
-      std::vector<const sexpr::Node*> tests;
-      Heads(*spec.force, &tests);
-      for (const sexpr::Node* t : tests) m.servos.push_back(t->ToString());
-    }
+    PushWith(spec, &m);
     // A hole tilted by the angular uncertainty meets the peg at two points 2c / angle deep; if
     // that is short of the hole's length, the rotation must comply too.
     const double jam_depth = 2 * setup_.radial_clearance / std::max(setup_.uncertainty.angle, 1e-9);

@@ -37,7 +37,8 @@ void WriteFile(const std::string& path, const std::string& text) {
 // A copy of the shipped scenes, robot and rod-on-pin scenario in a temporary tree, with
 // `edits` (old, new) applied to scenes/enya15_parts.yaml: a scene variant.
 std::string VariantScenario(const std::string& name,
-                            const std::vector<std::pair<std::string, std::string>>& edits) {
+                            const std::vector<std::pair<std::string, std::string>>& edits,
+                            const std::string& scenario_file = "rod_on_pin.yaml") {
   const fs::path dir = fs::temp_directory_path() / ("lama_feedback_" + name);
   fs::remove_all(dir);
   for (const char* sub : {"scenes", "robots", "scenarios"}) fs::create_directories(dir / sub);
@@ -46,7 +47,7 @@ std::string VariantScenario(const std::string& name,
       fs::copy_file(e.path(), dir / "scenes" / e.path().filename());
   }
   fs::copy_file(Src("robots/little_robot.yaml"), dir / "robots/little_robot.yaml");
-  fs::copy_file(Src("scenarios/rod_on_pin.yaml"), dir / "scenarios/rod_on_pin.yaml");
+  fs::copy_file(Src("scenarios/" + scenario_file), dir / "scenarios" / scenario_file);
   std::string parts = ReadFile((dir / "scenes/enya15_parts.yaml").string());
   for (const auto& [from, to] : edits) {
     const std::size_t at = parts.find(from);
@@ -54,7 +55,7 @@ std::string VariantScenario(const std::string& name,
     if (at != std::string::npos) parts.replace(at, from.size(), to);
   }
   WriteFile((dir / "scenes/enya15_parts.yaml").string(), parts);
-  return (dir / "scenarios/rod_on_pin.yaml").string();
+  return (dir / "scenarios" / scenario_file).string();
 }
 
 CompileResult CompileFile(const std::string& scenario_path, const ErrorPolicy& policy = {}) {
@@ -331,6 +332,81 @@ TEST(FeedbackCompileTest, AMalformedPolicyIsLocated) {
     EXPECT_NE(std::string(e.what()).find("p.yaml:4:15"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ignore, fatal or correct"), std::string::npos);
   }
+}
+
+// The plan-level steps around an insertion (pick_place_steps.h), on the first half of the piston
+// plan (scenarios/piston_on_pin.yaml: Fig 1.8's steps 1-6), compiled from the state each step
+// leaves.
+TEST(FeedbackPickPlaceTest, ThePistonPlansFirstHalfCompilesStepByStep) {
+  const CompileResult r = CompileFile(Src("scenarios/piston_on_pin.yaml"));
+  std::vector<std::string> strategies;
+  for (const auto& op : r.predictions.at("operations"))
+    strategies.push_back(op.at("strategy").get<std::string>());
+  const std::vector<std::string> want = {"GRASP",    "PLACE-IN-VISE", "UNGRASP", "GRASP",
+                                         "APPROACH", "INSERT",        "UNGRASP"};
+  EXPECT_EQ(strategies, want);
+  // The pin lying on the table is held end to end (LGSET[2], IV.8's preference): the fingers
+  // close past its 0.55 in length, and their reading is checked against it.
+  EXPECT_NE(r.program.find("(MOVE G TO 0.5260)"), std::string::npos);  // 0.55 - 2 x 0.002 - 0.02
+  EXPECT_NE(r.program.find("(COND ((< (GETMF 'GPOS) 0.5390)"), std::string::npos);
+  // The vise closes past the pin's diameter 0.161 and checks it.
+  EXPECT_NE(r.program.find("(MOVE VG TO 0.1370)"), std::string::npos);
+  // Clamped with its far end 0.045 behind the jaws (0.2 deep), so the far finger clears them: the
+  // pin's center at V x = 0.275 - 0.245, over the vise at T x 2.0: the hand above T x 2.03.
+  EXPECT_NE(r.program.find("(MOVE X TO 2.0300"), std::string::npos) << r.program;
+  // The partial insertion stops where the pin is 0.25 in the hole: center = 0.25 - 0.589 / 2.
+  EXPECT_NE(r.program.find("(MOVE X TO -0.0445 WITH"), std::string::npos);
+  // Every transfer rises above the vise's jaws (top 1.2) before it travels.
+  EXPECT_NE(r.program.find("(MOVE Z TO 1.3855"), std::string::npos);
+  // The program reads back through the LLAMA checker.
+  const Scenario scenario = LoadScenario(Src("scenarios/piston_on_pin.yaml"));
+  const llama::CheckResult check = llama::ReadAndCheck(
+      r.program, "pp.llama", scenario.robot, llama::ParameterTable::FromRobot(scenario.robot));
+  EXPECT_TRUE(check.ok()) << (check.errors.empty() ? "" : check.errors[0].ToString());
+}
+
+TEST(FeedbackPickPlaceTest, TheNumbersFollowThePinsLength) {
+  const std::string path = VariantScenario(
+      "short_pin",
+      {{"length: 0.55        # [C] a little under", "length: 0.50        # [C] a little under"}},
+      "piston_on_pin.yaml");
+  const CompileResult r = CompileFile(path);
+  // End to end 0.50: the fingers close to 0.50 - 0.024; clamped 0.245 from its end, the center
+  // is at V x 0.25 - 0.245: the hand above T x 2.005.
+  EXPECT_NE(r.program.find("(MOVE G TO 0.4760)"), std::string::npos) << r.program;
+  EXPECT_NE(r.program.find("(MOVE X TO 2.0050"), std::string::npos) << r.program;
+}
+
+TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
+  const std::string path = VariantScenario("partly_no_depth", {}, "piston_on_pin.yaml");
+  std::string text = ReadFile(path);
+  const std::string from = "(PARTLY (FITS-IN OBJ1 OBJ2) 0.25)";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "(PARTLY (FITS-IN OBJ1 OBJ2))");
+  WriteFile(path, text);
+  try {
+    CompileFile(path);
+    FAIL() << "compiled";
+  } catch (const InfeasibleError& e) {
+    EXPECT_NE(std::string(e.what()).find("gives no depth"), std::string::npos) << e.what();
+  }
+}
+
+// The compiled program runs on the simulated robot to its end without noise: the pin is picked
+// up, clamped, let go; the piston picked up, carried and put partly on it (the goal is not
+// checked here: see the notes of issue #7 on the piston's curved boss).
+TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsInTheSimulator) {
+  const fs::path dir = fs::temp_directory_path() / "lama_feedback_pp_run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string prog = (dir / "p.llama").string();
+  const testing::CliResult c =
+      testing::RunLama({"compile", Src("scenarios/piston_on_pin.yaml"), "-o", prog});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const testing::CliResult r = testing::RunLama(
+      {"exec", prog, "--scenario", Src("scenarios/piston_on_pin.yaml"), "--no-noise"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("finished after"), std::string::npos) << r.out;
 }
 
 }  // namespace

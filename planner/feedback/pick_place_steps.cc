@@ -1,0 +1,731 @@
+#include "planner/feedback/pick_place_steps.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/common/error.h"
+#include "engine/common/units.h"
+#include "engine/spatial/world.h"
+#include "planner/feedback/insert_setup.h"
+#include "planner/pickplace/path.h"
+#include "planner/pickplace/pickplace.h"
+
+namespace lama::feedback {
+namespace {
+
+std::string Num(double v) { return fmt::format("{:.4f}", std::abs(v) < 5e-5 ? 0.0 : v); }
+
+double Yaw(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+double Wrap(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+
+Placement* MutablePlacement(SceneModel* scene, int part) {
+  for (Placement& p : scene->placements) {
+    if (p.part == part) return &p;
+  }
+  return nullptr;
+}
+
+// The part named by OBJ: [PART] (or OBJ1:).
+int StepPart(const SceneModel& scene, const AssemblyStep& step, const char* key = "OBJ") {
+  const sexpr::Node* obj = step.Arg(key);
+  if (obj == nullptr) throw InputError(step.loc, fmt::format("{} needs {}: [PART]", step.op, key));
+  if (!obj->IsList() || obj->size() < 1 || !(*obj)[0].IsSymbol())
+    throw InputError(obj->loc,
+                     fmt::format("{}: expected [PART], got {}", step.op, obj->ToString()));
+  const int part = scene.FindPart((*obj)[0].text);
+  if (part < 0)
+    throw InputError((*obj)[0].loc, "no part named " + (*obj)[0].text + " in the scene");
+  if (scene.PlacementOf(part) == nullptr)
+    throw InputError(obj->loc, "part " + scene.part(part).name + " is not placed in the scene");
+  return part;
+}
+
+// Lowest and highest z of a part's solids at X_WP.
+std::pair<double, double> ZExtent(const Part& part, const RigidTransform& X_WP) {
+  double lo = 1e300, hi = -1e300;
+  for (const Component& c : part.components) {
+    if (c.primitive.is_hole()) continue;
+    for (const Eigen::Vector3d& v : c.primitive.Vertices()) {
+      const double z = (X_WP * c.X_PC * v).z();
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+  }
+  return {lo, hi};
+}
+
+// The hand and what it holds at X_WH, as one object.
+spatial::SpatialObject CarriedObject(const PlanState& s, const RobotModel& robot,
+                                     const RigidTransform& X_WH) {
+  spatial::SpatialObject hand = spatial::HandObject(robot.hand, X_WH, s.scene.hand.opening);
+  if (s.held.part < 0) return hand;
+  return spatial::MergeObjects(
+      "HAND", hand,
+      spatial::PartObject(s.scene.part(s.held.part), X_WH * s.held.X_HP, s.held.part));
+}
+
+PlannedMotion BaseMotion(const AssemblyStep& step, const std::string& label, Axis axis) {
+  PlannedMotion m;
+  m.label = label;
+  m.plan_step = step.form.ToString();
+  m.plan_loc = step.loc;
+  m.strategy_loc = step.loc;
+  m.axis = axis;
+  m.absolute = true;
+  m.expected_termination = "POSITION";
+  m.guard_parameter = "emergency-stop";
+  return m;
+}
+
+// A MOVE of one axis that should touch nothing.
+PlannedMotion Move(const AssemblyStep& step, const std::string& label, Axis axis, double from,
+                   double to, const ErrorPolicy& policy, const std::string& why) {
+  PlannedMotion m = BaseMotion(step, label, axis);
+  m.start = from;
+  m.amount = m.end = to;
+  if (axis == Axis::kRZ) m.torque_arm_in = 0.5;  // the fingers' reach from the wrist's axis
+  if (axis == Axis::kG || axis == Axis::kVG) m.unguarded = true;
+  m.explain.push_back(why);
+  m.questions.push_back(policy.TouchNothing(label));
+  return m;
+}
+
+// The top of everything in the world (the held part and `ignore` left out).
+double WorldTop(const spatial::SpatialWorld& world) {
+  double top = 0.0;
+  for (const spatial::SpatialObject& o : world.objects()) {
+    if (o.kind == spatial::ObjectKind::kTable) continue;
+    const spatial::Box3 b = o.Bounds();
+    if (!b.IsEmpty()) top = std::max(top, b.hi.z());
+  }
+  return top;
+}
+
+spatial::SpatialWorld StateWorld(const PlanState& s, std::vector<int> exclude) {
+  spatial::ScenePoses poses = spatial::NominalScenePoses(s.scene);
+  poses.X_WH = s.X_WH();
+  spatial::WorldOptions wo;
+  wo.exclude_parts = std::move(exclude);
+  return spatial::BuildSceneWorld(s.scene, poses, wo);
+}
+
+void CheckSegment(const spatial::SpatialWorld& world, const spatial::SpatialObject& carried,
+                  const Eigen::Vector3d& d, const std::string& label) {
+  if (d.norm() < 1e-12) return;
+  spatial::IntersectOptions io;
+  std::vector<int> met;
+  spatial::IntersectionStats stats;
+  if (pickplace::SweepCollides(world, carried, d, io, &stats, &met)) {
+    std::string names;
+    for (int i : met) names += (names.empty() ? "" : ", ") + world.object(i).name;
+    throw InfeasibleError(fmt::format("{}: the hand's swept volume meets {}", label, names));
+  }
+}
+
+// Motions from nothing: the uncertainty a grasp leaves (V.2.1). Closing the fingers centers the
+// part between them; along the finger faces and in height the placement's uncertainty and the
+// axes' accuracy stay; the pads align a flat face or a lying cylinder's axis with them (the turn
+// is then the wrist's accuracy), but a standing cylinder keeps its turn about its axis.
+PlacementUncertainty GraspUncertainty(const Placement& pl, const RobotModel& robot,
+                                      pickplace::GsetKind kind) {
+  PlacementUncertainty u;
+  const double xy = std::max(robot.axis(Axis::kX).accuracy, robot.axis(Axis::kY).accuracy);
+  u.position_radius = pl.uncertainty.position_radius + xy;
+  u.z = pl.uncertainty.z + robot.axis(Axis::kZ).accuracy;
+  u.angle = (kind == pickplace::GsetKind::kPgset1 ? pl.uncertainty.angle : 0.0) +
+            robot.axis(Axis::kRZ).accuracy;
+  return u;
+}
+
+// Where PLACE-IN-VISE puts a part: its longest cylinder's axis along V's x, clamped over the
+// jaws' depth, its center on the jaws' mid-height, the rest sticking out along +x. `flip` turns
+// it end for end.
+std::optional<RigidTransform> VisePose(const PlanState& s, int part, bool flip, double yaw_now,
+                                       std::string* why) {
+  const Part& p = s.scene.part(part);
+  const Vise& v = *s.scene.vise;
+  int best = -1;
+  for (std::size_t c = 0; c < p.components.size(); ++c) {
+    const Primitive& prim = p.components[c].primitive;
+    if (prim.type != PrimitiveType::kCylinder) continue;
+    if (best < 0 || prim.length > p.components[static_cast<std::size_t>(best)].primitive.length)
+      best = static_cast<int>(c);
+  }
+  if (best < 0) return std::nullopt;
+  const Component& c = p.components[static_cast<std::size_t>(best)];
+  // The part's orientation now, turned about z so that the cylinder's axis lies along V's x.
+  const RigidTransform X_WP = s.PartPose(part);
+  const Eigen::Vector3d axis_W = X_WP.rotation() * c.X_PC.rotation().col(2);
+  if (std::abs(axis_W.z()) > 1e-6) return std::nullopt;  // not horizontal in the hand
+  const RigidTransform X_TV = v.X_TV(s.scene.vise ? v.angle : 0.0);
+  const Eigen::Vector3d x_V = X_TV.rotation().col(0);
+  double turn = Wrap(std::atan2(x_V.y(), x_V.x()) - std::atan2(axis_W.y(), axis_W.x()));
+  if (flip) turn = Wrap(turn + kPi);
+  (void)yaw_now;
+  const Eigen::Matrix3d R = RotationZ(turn) * X_WP.rotation();
+  // The cylinder's +z end now points along +x_V (or -x_V): its center at V x = L/2 - depth.
+  const double L = c.primitive.length;
+  // Clamped over the jaws' whole depth and a margin beyond their back, so that a finger on the
+  // far end (a lengthwise grasp) stays clear of the closed jaws by the uncertainty along the axis.
+  const double margin = s.held.uncertainty.position_radius + 0.02;
+  const double depth = v.jaw_size.x() + margin;
+  const Eigen::Vector3d axis_new = R * c.X_PC.rotation().col(2);
+  const double dir = axis_new.dot(x_V) >= 0 ? 1.0 : -1.0;
+  // Put the component's center on V's x axis at L/2 - depth; the part frame follows.
+  const Eigen::Vector3d p_W_comp = X_TV * Eigen::Vector3d(L / 2 - depth, 0, 0);
+  const RigidTransform X_WP_new(R, p_W_comp - R * c.X_PC.translation());
+  *why = fmt::format(
+      "[{} {}] (length {:.4g}) along the vise's x, {:.4g} in from its end to the jaws' front "
+      "(their "
+      "depth and, behind them, the part's uncertainty in the hand + 0.02) and {:.4g} sticking out, "
+      "its {} end out; turned "
+      "{:.4g} deg about z",
+      p.name, c.name, L, depth, L - depth, dir > 0 ? "TOP" : "BOTTOM", ToDegrees(turn) + 0.0);
+  return X_WP_new;
+}
+
+// After closing on a part `width` wide: an ERROR unless the reading is within `tol` of it.
+std::string WidthCheck(const char* reading, double width, double tol, const std::string& label,
+                       const char* who) {
+  return fmt::format(
+      "(COND ((< (GETMF '{0}) {1}) (ERROR \"{3}: {4} closed on nothing\" (GETMF '{0})))\n"
+      "      ((> (GETMF '{0}) {2}) (ERROR \"{3}: {4} stopped short of the part\" (GETMF '{0}))))",
+      reading, Num(width - tol), Num(width + tol), label, who);
+}
+
+std::string Describe(const pickplace::GraspChoice& c, const Part& part) {
+  return fmt::format("{} of {} ({}), opening {:.4g} in: {}", ToString(c.gset.gset.kind),
+                     c.gset.gset.component_name, part.name, c.opening, c.why);
+}
+
+}  // namespace
+
+RigidTransform PlanState::X_WH() const {
+  return RigidTransform(RotationZ(scene.hand.angle), scene.hand.position_T);
+}
+
+void PlanState::SetHand(const RigidTransform& X_WH, double opening) {
+  scene.hand.position_T = X_WH.translation();
+  scene.hand.angle = Yaw(X_WH.rotation());
+  scene.hand.opening = opening;
+  scene.hand.given = true;
+}
+
+RigidTransform PlanState::PartPose(int part) const {
+  spatial::ScenePoses poses = spatial::NominalScenePoses(scene);
+  return poses.X_WP.at(static_cast<std::size_t>(part));
+}
+
+PlanState InitialPlanState(const Scenario& scenario) {
+  PlanState s;
+  s.scene = scenario.scene;
+  if (!s.scene.hand.given) {
+    const RobotModel& r = scenario.robot;
+    s.scene.hand.position_T =
+        Eigen::Vector3d(r.axis(Axis::kX).home, r.axis(Axis::kY).home, r.axis(Axis::kZ).home);
+    s.scene.hand.angle = r.axis(Axis::kRZ).home;
+    s.scene.hand.opening = r.axis(Axis::kG).home;
+    s.scene.hand.given = true;
+  }
+  for (const Placement& p : s.scene.placements) {
+    if (p.frame == PlacementFrame::kHand) {
+      s.held.part = p.part;
+      s.held.X_HP = p.X_FP;
+      s.held.uncertainty = p.uncertainty;
+      s.held.gset = "as the scene places it";
+    }
+    if (p.frame == PlacementFrame::kVise && s.scene.vise) s.clamped = p.part;
+  }
+  return s;
+}
+
+Scenario ScenarioAt(const Scenario& scenario, const PlanState& state) {
+  Scenario out = scenario;
+  out.scene = state.scene;
+  if (state.held.part >= 0) {
+    Placement* pl = MutablePlacement(&out.scene, state.held.part);
+    pl->frame = PlacementFrame::kHand;
+    pl->X_FP = state.held.X_HP;
+    pl->uncertainty = state.held.uncertainty;
+  }
+  return out;
+}
+
+std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
+                                    const AssemblyStep& step, const RigidTransform& X_WH_goal,
+                                    const std::string& label, const ErrorPolicy& policy,
+                                    int ignore_part) {
+  const RobotModel& robot = scenario.robot;
+  std::vector<int> exclude;
+  if (state->held.part >= 0) exclude.push_back(state->held.part);
+  if (ignore_part >= 0) exclude.push_back(ignore_part);
+  const spatial::SpatialWorld world = StateWorld(*state, exclude);
+  const RigidTransform X0 = state->X_WH();
+  const Eigen::Vector3d p0 = X0.translation();
+  const Eigen::Vector3d p1 = X_WH_goal.translation();
+  const double a0 = state->scene.hand.angle;
+  const double a1 = Yaw(X_WH_goal.rotation());
+  // How far the load hangs below the finger tips.
+  double below = 0.0;
+  if (state->held.part >= 0) {
+    const auto [lo, hi] = ZExtent(state->scene.part(state->held.part), state->held.X_HP);
+    below = std::max(0.0, -lo);
+  }
+  const double clearance = 0.1 + robot.axis(Axis::kZ).accuracy;
+  const double top = WorldTop(world);
+  const double z_travel = std::max({p0.z(), p1.z(), top + below + clearance});
+  if (z_travel > robot.axis(Axis::kZ).max)
+    throw InfeasibleError(fmt::format(
+        "{}: {}: rising above everything ({:.4g} in, the top of the world {:.4g} + the load "
+        "below the finger tips {:.4g} + {:.4g}) exceeds z's travel {:.4g}",
+        step.loc.ToString(), label, z_travel, top, below, clearance, robot.axis(Axis::kZ).max));
+  std::vector<PlannedMotion> out;
+  RigidTransform X = X0;
+  auto go = [&](Axis axis, double to, const std::string& what, const std::string& why) {
+    const double from = axis == Axis::kX   ? X.translation().x()
+                        : axis == Axis::kY ? X.translation().y()
+                        : axis == Axis::kZ ? X.translation().z()
+                                           : Yaw(X.rotation());
+    if (std::abs(to - from) < 1e-9) return;
+    RigidTransform next = X;
+    if (axis == Axis::kRZ) {
+      next = RigidTransform(RotationZ(to), X.translation());
+    } else {
+      Eigen::Vector3d p = X.translation();
+      p[axis == Axis::kX ? 0 : axis == Axis::kY ? 1 : 2] = to;
+      next = RigidTransform(X.rotation(), p);
+      CheckSegment(world, CarriedObject(*state, robot, X), p - X.translation(),
+                   step.loc.ToString() + ": " + label + "/" + what);
+    }
+    out.push_back(Move(step, label + "/" + what, axis, from, to, policy, why));
+    X = next;
+  };
+  go(Axis::kZ, z_travel, "RISE",
+     fmt::format("rise to {} in: above the highest thing in the world ({:.4g}) by {:.4g} with the "
+                 "load's {:.4g} below the finger tips (IV.7.2's rise-above)",
+                 Num(z_travel), top, clearance, below));
+  go(Axis::kRZ, a1, "TURN",
+     fmt::format("turn to {:.4g} deg, the goal's orientation, above everything",
+                 ToDegrees(a1) + 0.0));
+  go(Axis::kX, p1.x(), "TRAVEL-X", fmt::format("travel to x = {} above everything", Num(p1.x())));
+  go(Axis::kY, p1.y(), "TRAVEL-Y", fmt::format("travel to y = {} above everything", Num(p1.y())));
+  go(Axis::kZ, p1.z(), "DESCEND",
+     fmt::format("descend to z = {}: the swept volume of the hand and its load meets nothing",
+                 Num(p1.z())));
+  (void)a0;
+  state->SetHand(X_WH_goal, state->scene.hand.opening);
+  return out;
+}
+
+StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                       const AssemblyStep* next, const ErrorPolicy& policy) {
+  const RobotModel& robot = scenario.robot;
+  const int part = StepPart(state->scene, step);
+  const Part& p = state->scene.part(part);
+  if (state->held.part >= 0)
+    throw InfeasibleError(fmt::format("{}: GRASP of [{}]: the hand already holds [{}]",
+                                      step.loc.ToString(), p.name,
+                                      state->scene.part(state->held.part).name));
+  const std::string label = "GRASP/" + p.name;
+  spatial::ScenePoses poses = spatial::NominalScenePoses(state->scene);
+  poses.X_WH = state->X_WH();
+  const RigidTransform X_WP = poses.X_WP[static_cast<std::size_t>(part)];
+  const pickplace::GraspWorld w = pickplace::MakeGraspWorld(state->scene, robot, poses, part);
+
+  // The grasp must also hold where the part goes next (IV.1.3): at the vise for PLACE-IN-VISE.
+  std::vector<pickplace::PrunedGset> gsets;
+  std::optional<RigidTransform> dest;
+  std::string dest_why;
+  StepPlan out;
+  if (next != nullptr && next->op == "PLACE-IN-VISE" && state->scene.vise) {
+    // The destination world: the vise as it will be (open), the part moved there.
+    for (bool flip : {false, true}) {
+      std::string why;
+      const std::optional<RigidTransform> X_WP_dest = VisePose(*state, part, flip, 0.0, &why);
+      if (!X_WP_dest) break;
+      const std::vector<pickplace::PrunedGset> at_start = pickplace::GraspSets(w, X_WP);
+      const std::vector<pickplace::PrunedGset> at_dest = pickplace::GraspSets(w, *X_WP_dest);
+      std::vector<pickplace::PrunedGset> both =
+          pickplace::IntersectGraspRanges({at_start, at_dest});
+      if (pickplace::ChooseGrasp(both, w, X_WP)) {
+        gsets = std::move(both);
+        dest = X_WP_dest;
+        dest_why = why;
+        break;
+      }
+    }
+  }
+  if (!dest) gsets = pickplace::GraspSets(w, X_WP);
+  const std::optional<pickplace::GraspChoice> c = pickplace::ChooseGrasp(gsets, w, X_WP);
+  if (!c) {
+    std::string blocked;
+    for (const pickplace::PrunedGset& g : gsets) {
+      blocked += fmt::format("; {} of {}: {}", ToString(g.gset.kind), g.gset.component_name,
+                             g.accessible ? std::string(ToString(g.status())) : g.reason);
+      for (const pickplace::Blocker& b : g.blocked_by)
+        blocked += fmt::format(" (blocked by {} {} at the {})", b.object, b.solid, b.hand_piece);
+    }
+    throw InfeasibleError(fmt::format("{}: GRASP of [{}]: no legal grasp{}{}", step.loc.ToString(),
+                                      p.name, dest ? " at both its place and the vise" : "",
+                                      blocked));
+  }
+  const RigidTransform X_WH = c->X_WH;
+  if (std::abs(X_WH.rotation()(2, 2) - 1.0) > 1e-6)
+    throw InfeasibleError(fmt::format("{}: GRASP of [{}]: the chosen grasp tilts the hand",
+                                      step.loc.ToString(), p.name));
+  out.notes.push_back(fmt::format("Grasp (IV.6): {}.", Describe(*c, p)));
+  if (dest) out.notes.push_back("Chosen to hold at the vise too: " + dest_why + ".");
+
+  // Open wide enough for the fingers to pass either side with the uncertainty of where the part
+  // is: its placement, x's accuracy, g's accuracy.
+  const Placement* pl = state->scene.PlacementOf(part);
+  const double clear = pl->uncertainty.position_radius + robot.axis(Axis::kX).accuracy +
+                       robot.axis(Axis::kG).accuracy + 0.02;
+  const double g_open = std::min(c->opening + 2 * clear, robot.hand.max_opening);
+  if (g_open < c->opening + 2 * (clear - 0.02))
+    throw InfeasibleError(fmt::format(
+        "{}: GRASP of [{}]: the fingers cannot open {:.4g} in (the part {:.4g} wide + 2 x {:.4g})",
+        step.loc.ToString(), p.name, c->opening + 2 * clear, c->opening, clear));
+  if (state->scene.hand.opening < g_open - 1e-9) {
+    out.motions.push_back(
+        Move(step, label + "/OPEN", Axis::kG, state->scene.hand.opening, g_open, policy,
+             fmt::format("open to {} in: the part's {:.4g} + 2 x {:.4g} (its "
+                         "placement {:.4g} + x and g accuracy + 0.02)",
+                         Num(g_open), c->opening, clear, pl->uncertainty.position_radius)));
+    state->scene.hand.opening = g_open;
+  }
+  // Above the grasp, then straight down with the part left out of the world (the fingers pass
+  // beside it).
+  const double above = pl->uncertainty.z + robot.axis(Axis::kZ).accuracy + 0.1;
+  const RigidTransform X_above(X_WH.rotation(), X_WH.translation() + Eigen::Vector3d(0, 0, above));
+  for (PlannedMotion& m : Transfer(state, scenario, step, X_above, label, policy, -1))
+    out.motions.push_back(std::move(m));
+  {
+    const spatial::SpatialWorld world = StateWorld(*state, {part});
+    CheckSegment(world, CarriedObject(*state, robot, X_above),
+                 X_WH.translation() - X_above.translation(),
+                 step.loc.ToString() + ": " + label + "/DOWN");
+  }
+  out.motions.push_back(Move(
+      step, label + "/DOWN", Axis::kZ, X_above.translation().z(), X_WH.translation().z(), policy,
+      fmt::format("down to the grasp, finger tips at z = {}", Num(X_WH.translation().z()))));
+  // Close: past the part's width so that the fingers stop on it (they stop when both touch it);
+  // then the reading says whether they closed on the part.
+  const double g_acc = robot.axis(Axis::kG).accuracy;
+  const double g_res = robot.axis(Axis::kG).resolution;
+  const double squeeze = 2 * g_acc + 0.02;
+  PlannedMotion close =
+      Move(step, label + "/CLOSE", Axis::kG, g_open, std::max(0.0, c->opening - squeeze), policy,
+           fmt::format("close to {:.4g} - {:.4g}: past the part so that the "
+                       "fingers stop on it with the grip force",
+                       c->opening, squeeze));
+  close.expected_termination = "TIME";
+  close.questions.clear();
+  const double tol = 2 * g_acc + 2 * g_res + 0.005;
+  close.after.push_back(WidthCheck("GPOS", c->opening, tol, label, "the fingers"));
+  close.explain.push_back(fmt::format(
+      "the part is {:.4g} wide between the pads: the reading must be within {:.4g} of it (2 x g "
+      "accuracy + 2 x resolution + 0.005)",
+      c->opening, tol));
+  out.motions.push_back(std::move(close));
+
+  // The part is in the hand.
+  state->SetHand(X_WH, c->opening);
+  state->held.part = part;
+  state->held.X_HP = c->X_PH.inverse();
+  state->held.uncertainty = GraspUncertainty(*pl, robot, c->gset.gset.kind);
+  state->held.gset =
+      fmt::format("{} of {}", ToString(c->gset.gset.kind), c->gset.gset.component_name);
+  out.info = {{"grasp", state->held.gset},
+              {"opening", c->opening},
+              {"hand", {X_WH.translation().x(), X_WH.translation().y(), X_WH.translation().z()}},
+              {"hand_angle_deg", ToDegrees(Yaw(X_WH.rotation()))}};
+  return out;
+}
+
+StepPlan PlanPlaceInViseStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                             const ErrorPolicy& policy) {
+  const RobotModel& robot = scenario.robot;
+  const int part = StepPart(state->scene, step);
+  const Part& p = state->scene.part(part);
+  const std::string label = "PLACE-IN-VISE/" + p.name;
+  if (!state->scene.vise)
+    throw InfeasibleError(
+        fmt::format("{}: {}: the workcell has no vise", step.loc.ToString(), label));
+  if (state->held.part != part)
+    throw InfeasibleError(fmt::format("{}: PLACE-IN-VISE of [{}]: the hand does not hold it",
+                                      step.loc.ToString(), p.name));
+  if (state->clamped >= 0)
+    throw InfeasibleError(fmt::format("{}: PLACE-IN-VISE of [{}]: the vise holds [{}]",
+                                      step.loc.ToString(), p.name,
+                                      state->scene.part(state->clamped).name));
+  Vise& v = *state->scene.vise;
+  StepPlan out;
+  // The destination: the one that keeps the grasp's fingers clear of the jaws, closed on the part.
+  const spatial::SpatialWorld world = StateWorld(*state, {part});
+  const double diameter = [&] {
+    double d = 0;
+    for (const Component& c : p.components)
+      if (c.primitive.type == PrimitiveType::kCylinder) d = std::max(d, 2 * c.primitive.radius);
+    return d;
+  }();
+  PlanState closed = *state;
+  closed.scene.vise->opening = diameter;
+  const spatial::SpatialWorld world_closed = StateWorld(closed, {part});
+  std::optional<RigidTransform> X_WP_dest;
+  std::string why;
+  for (bool flip : {false, true}) {
+    std::string w;
+    const std::optional<RigidTransform> d = VisePose(*state, part, flip, 0.0, &w);
+    if (!d) break;
+    const RigidTransform X_WH_d = *d * state->held.X_HP.inverse();
+    spatial::IntersectOptions io;
+    spatial::IntersectionStats stats;
+    const spatial::SpatialObject hand =
+        spatial::HandObject(robot.hand, X_WH_d, state->scene.hand.opening);
+    if (std::abs(X_WH_d.rotation()(2, 2) - 1.0) > 1e-6) continue;
+    io.inflate = 0.01;  // clear by more than touching
+    if (pickplace::SweepCollides(world_closed, hand, Eigen::Vector3d(0, 0, 1e-6), io, &stats))
+      continue;
+    X_WP_dest = d;
+    why = w;
+    break;
+  }
+  if (!X_WP_dest)
+    throw InfeasibleError(fmt::format(
+        "{}: PLACE-IN-VISE of [{}]: no clamping pose keeps the fingers ({}) clear of the jaws, or "
+        "the part has no horizontal cylinder to clamp",
+        step.loc.ToString(), p.name, state->held.gset));
+  out.notes.push_back("Clamping pose: " + why + ".");
+  const double clear = state->held.uncertainty.position_radius + robot.axis(Axis::kY).accuracy +
+                       robot.axis(Axis::kVG).accuracy + 0.02;
+  const double vg_open = diameter + 2 * clear;
+  if (v.opening < vg_open) {
+    out.motions.push_back(Move(step, label + "/OPEN-VISE", Axis::kVG, v.opening, vg_open, policy,
+                               fmt::format("open the jaws to {} in: the part's {:.4g} + 2 x "
+                                           "{:.4g}",
+                                           Num(vg_open), diameter, clear)));
+    v.opening = vg_open;
+  }
+  const RigidTransform X_WH_dest = *X_WP_dest * state->held.X_HP.inverse();
+  const double above = state->held.uncertainty.z + robot.axis(Axis::kZ).accuracy + 0.1;
+  const RigidTransform X_above(X_WH_dest.rotation(),
+                               X_WH_dest.translation() + Eigen::Vector3d(0, 0, above));
+  for (PlannedMotion& m : Transfer(state, scenario, step, X_above, label, policy))
+    out.motions.push_back(std::move(m));
+  CheckSegment(world, CarriedObject(*state, robot, X_above),
+               X_WH_dest.translation() - X_above.translation(),
+               step.loc.ToString() + ": " + label + "/DOWN");
+  out.motions.push_back(Move(step, label + "/DOWN", Axis::kZ, X_above.translation().z(),
+                             X_WH_dest.translation().z(), policy,
+                             "down between the open jaws: the part's axis at the jaws' "
+                             "mid-height"));
+  state->SetHand(X_WH_dest, state->scene.hand.opening);
+  const double vg_acc = robot.axis(Axis::kVG).accuracy;
+  const double squeeze = 2 * vg_acc + 0.02;
+  PlannedMotion close =
+      Move(step, label + "/CLAMP", Axis::kVG, v.opening, std::max(0.0, diameter - squeeze), policy,
+           fmt::format("close the jaws to {:.4g} - {:.4g}: past the part, so "
+                       "that they stop on it with the vise's grip",
+                       diameter, squeeze));
+  close.expected_termination = "TIME";
+  close.questions.clear();
+  const double tol = 2 * vg_acc + 2 * robot.axis(Axis::kVG).resolution + 0.005;
+  close.after.push_back(WidthCheck("VGPOS", diameter, tol, label, "the jaws"));
+  out.motions.push_back(std::move(close));
+  v.opening = diameter;
+  // In the vise: its pose in V, its uncertainty along the jaws' axis what it was in the hand.
+  Placement* pl = MutablePlacement(&state->scene, part);
+  pl->frame = PlacementFrame::kVise;
+  pl->X_FP = v.X_TV(v.angle).inverse() * *X_WP_dest;
+  pl->uncertainty = state->held.uncertainty;
+  state->clamped = part;
+  out.info = {
+      {"vise_pose",
+       {pl->X_FP.translation().x(), pl->X_FP.translation().y(), pl->X_FP.translation().z()}}};
+  return out;
+}
+
+StepPlan PlanUngraspStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                         const ErrorPolicy& policy) {
+  const RobotModel& robot = scenario.robot;
+  const int part = StepPart(state->scene, step);
+  const Part& p = state->scene.part(part);
+  if (state->held.part != part)
+    throw InfeasibleError(fmt::format(
+        "{}: UNGRASP of [{}]: the hand holds {}", step.loc.ToString(), p.name,
+        state->held.part < 0 ? "nothing" : "[" + state->scene.part(state->held.part).name + "]"));
+  const std::string label = "UNGRASP/" + p.name;
+  const double g0 = state->scene.hand.opening;
+  const double clear = state->held.uncertainty.position_radius + robot.axis(Axis::kX).accuracy +
+                       robot.axis(Axis::kG).accuracy;
+  const double g1 = std::min(g0 + 2 * clear, robot.hand.max_opening);
+  if (g1 <= g0)
+    throw InfeasibleError(fmt::format("{}: UNGRASP of [{}]: the fingers cannot open beyond {:.4g}",
+                                      step.loc.ToString(), p.name, g0));
+  const auto [lo, top] = ZExtent(p, state->held.X_HP);
+  (void)lo;
+  const double rise = std::max(top, 0.0) + robot.axis(Axis::kZ).accuracy +
+                      state->held.uncertainty.z + state->held.uncertainty.position_radius;
+  StepPlan out;
+  PlannedMotion open = Move(
+      step, label + "/OPEN", Axis::kG, g0, g1, policy,
+      fmt::format("open the fingers from {} to {} in: each clears its face by {:.4g} = placement "
+                  "in the hand {:.4g} + x accuracy {:.4g} + g accuracy {:.4g}",
+                  Num(g0), Num(g1), clear, state->held.uncertainty.position_radius,
+                  robot.axis(Axis::kX).accuracy, robot.axis(Axis::kG).accuracy));
+  out.motions.push_back(std::move(open));
+  const RigidTransform X0 = state->X_WH();
+  const double z0 = X0.translation().z();
+  PlannedMotion up =
+      Move(step, label + "/RISE", Axis::kZ, z0, z0 + rise, policy,
+           fmt::format("rise {} in: the part's top is {:.4g} above the finger tips; + z accuracy "
+                       "{:.4g} + the placement's uncertainty {:.4g} (height) and {:.4g}",
+                       Num(rise), std::max(top, 0.0), robot.axis(Axis::kZ).accuracy,
+                       state->held.uncertainty.z, state->held.uncertainty.position_radius));
+  out.motions.push_back(std::move(up));
+  // Let go: the part stays where it is (in the vise, or where the operation left it).
+  const RigidTransform X_WP = X0 * state->held.X_HP;
+  if (state->clamped != part) {
+    Placement* pl = MutablePlacement(&state->scene, part);
+    pl->frame = PlacementFrame::kTable;
+    pl->X_FP = X_WP;
+    pl->uncertainty = state->held.uncertainty;
+  }
+  state->held = HeldGrasp{};
+  state->SetHand(RigidTransform(X0.rotation(), X0.translation() + Eigen::Vector3d(0, 0, rise)), g1);
+  return out;
+}
+
+StepPlan PlanRemoveFromViseStep(PlanState* state, const Scenario& scenario,
+                                const AssemblyStep& step, const ErrorPolicy& policy) {
+  const RobotModel& robot = scenario.robot;
+  const int part = StepPart(state->scene, step);
+  const Part& p = state->scene.part(part);
+  const std::string label = "REMOVE-FROM-VISE/" + p.name;
+  if (state->held.part != part)
+    throw InfeasibleError(fmt::format("{}: REMOVE-FROM-VISE of [{}]: the hand does not hold it",
+                                      step.loc.ToString(), p.name));
+  if (state->clamped < 0 || !state->scene.vise)
+    throw InfeasibleError(fmt::format("{}: REMOVE-FROM-VISE of [{}]: the vise holds nothing",
+                                      step.loc.ToString(), p.name));
+  Vise& v = *state->scene.vise;
+  const int in_vise = state->clamped;
+  const Part& q = state->scene.part(in_vise);
+  StepPlan out;
+  const double clear = state->held.uncertainty.position_radius + robot.axis(Axis::kVG).accuracy;
+  const double vg1 = v.opening + 2 * clear + 0.02;
+  out.motions.push_back(Move(step, label + "/OPEN-VISE", Axis::kVG, v.opening, vg1, policy,
+                             fmt::format("open the jaws from {} to {}: each clears [{}] by "
+                                         "{:.4g} + 0.01",
+                                         Num(v.opening), Num(vg1), q.name, clear)));
+  v.opening = vg1;
+  // What the jaws held now goes with the held part (it is on it, or it is it).
+  const RigidTransform X_WH = state->X_WH();
+  const RigidTransform X_WQ = state->PartPose(in_vise);
+  Placement* pl = MutablePlacement(&state->scene, in_vise);
+  pl->frame = PlacementFrame::kTable;
+  pl->X_FP = X_WQ;
+  state->clamped = -1;
+  // Rise clear of the jaws: the lowest point of what comes out above their top.
+  const double jaw_top = (v.X_TV(v.angle) * Eigen::Vector3d(0, 0, v.jaw_size.z() / 2)).z();
+  const auto [lo_q, hi_q] = ZExtent(q, X_WQ);
+  (void)hi_q;
+  const double rise = std::max(0.0, jaw_top - lo_q) + robot.axis(Axis::kZ).accuracy + 0.05;
+  out.motions.push_back(Move(step, label + "/RISE", Axis::kZ, X_WH.translation().z(),
+                             X_WH.translation().z() + rise, policy,
+                             fmt::format("rise {} in: [{}]'s bottom clears the jaws' top by "
+                                         "z accuracy + 0.05",
+                                         Num(rise), q.name)));
+  state->SetHand(RigidTransform(X_WH.rotation(), X_WH.translation() + Eigen::Vector3d(0, 0, rise)),
+                 state->scene.hand.opening);
+  if (in_vise != part) {
+    // Carried along with the held part (not modeled in the hand: the next steps see its pose).
+    pl->X_FP = RigidTransform(Eigen::Vector3d(0, 0, rise)) * X_WQ;
+  }
+  return out;
+}
+
+StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                            const ErrorPolicy& policy) {
+  StepPlan out;
+  const sexpr::Node* a = step.Arg("OBJ1");
+  const sexpr::Node* b = step.Arg("OBJ2");
+  if (a == nullptr || b == nullptr || state->held.part < 0) return out;
+  // Resolve in the state's scene with the hand where it is.
+  const Scenario here = ScenarioAt(scenario, *state);
+  const InsertSetup s0 = ResolveInsert(here, *a, *b);
+  const CylinderFeature& fixed = s0.fixed();
+  const CylinderFeature& moving = s0.moving();
+  const Eigen::Vector3d axis_f = fixed.X_WC.rotation().col(2);
+  // Already lined up (a scene that starts at the insertion): nothing to do.
+  const Eigen::Vector3d axis_m = moving.X_WC.rotation().col(2);
+  const Eigen::Vector3d off = moving.X_WC.translation() - fixed.X_WC.translation();
+  const Eigen::Vector3d radial = off - off.dot(axis_f) * axis_f;
+  if (std::abs(std::abs(axis_m.dot(axis_f)) - 1) < 1e-6 && radial.norm() < 1e-6) return out;
+  // The fixed cylinder's free end: away from the vise's jaws when it is clamped, else the end
+  // nearer the moving part.
+  double side = axis_f.dot(off) >= 0 ? 1.0 : -1.0;
+  if (state->clamped == fixed.part && state->scene.vise) {
+    const Vise& v = *state->scene.vise;
+    const Eigen::Vector3d jaw_center = v.X_TV(v.angle) * Eigen::Vector3d(-v.jaw_size.x() / 2, 0, 0);
+    side = axis_f.dot(fixed.X_WC.translation() - jaw_center) >= 0 ? 1.0 : -1.0;
+  }
+  const Eigen::Vector3d face = fixed.X_WC.translation() + side * 0.5 * fixed.length * axis_f;
+  // Turn the hand about z so that the moving cylinder's axis is along the fixed one's (the
+  // smaller of the two turns that do).
+  const RigidTransform X_WH = state->X_WH();
+  const double ang_m = std::atan2(axis_m.y(), axis_m.x());
+  const double ang_f = std::atan2(axis_f.y(), axis_f.x());
+  if (std::abs(axis_m.z()) > 1e-6)
+    throw InfeasibleError(fmt::format("{}: the held [{} {}]'s axis is not horizontal in the hand",
+                                      step.loc.ToString(), moving.part_name,
+                                      moving.component_name));
+  double turn = Wrap(ang_f - ang_m);
+  if (std::abs(Wrap(turn + kPi)) < std::abs(turn)) turn = Wrap(turn + kPi);
+  const Eigen::Matrix3d R = RotationZ(turn) * X_WH.rotation();
+  // The moving center on the axis, its mouth `standoff` out from the face.
+  const double u = s0.uncertainty.lateral;
+  const double standoff = 2 * u + 0.01;
+  const Eigen::Vector3d c_new = face + side * axis_f * (standoff + 0.5 * moving.length);
+  // The hand: the moving center's offset from the hand, turned.
+  const Eigen::Vector3d p_H_center = X_WH.inverse() * moving.X_WC.translation();
+  const RigidTransform X_goal(R, c_new - R * p_H_center);
+  out.notes.push_back(fmt::format(
+      "Approach: [{} {}] on [{} {}]'s axis, its mouth {:.4g} in out from the free end (2 x the "
+      "lateral uncertainty {:.4g} + 0.01).",
+      moving.part_name, moving.component_name, fixed.part_name, fixed.component_name, standoff, u));
+  try {
+    for (PlannedMotion& m : Transfer(state, scenario, step, X_goal, step.op + "/APPROACH", policy))
+      out.motions.push_back(std::move(m));
+  } catch (const InfeasibleError& e) {
+    throw InfeasibleError(fmt::format(
+        "{}; the start of the insertion puts [{} {}] on [{} {}]'s axis with its mouth {:.4g} in "
+        "out from the free end, 2 x the lateral uncertainty ({}) + 0.01, and there the held part "
+        "does not fit",
+        e.what(), moving.part_name, moving.component_name, fixed.part_name, fixed.component_name,
+        standoff, s0.uncertainty.explanation));
+  }
+  return out;
+}
+
+void AfterInsert(PlanState* state, const OperationPlan& op) {
+  const InsertSetup& s = op.setup;
+  double x_end = 0;
+  for (const PlannedMotion& m : op.motions) {
+    if (m.axis == Axis::kX && m.absolute && m.amount_expr.empty()) x_end = m.end;
+  }
+  // Readings in LOCAL-REF are the moving center minus the face (insert_setup.h): mated, y = z =
+  // 0; the hand turned back to its starting angle.
+  const RigidTransform X_WH(s.X_WH.rotation(), s.X_WLocal * Eigen::Vector3d(x_end, 0, 0));
+  state->SetHand(X_WH, state->scene.hand.opening);
+}
+
+}  // namespace lama::feedback

@@ -1,0 +1,91 @@
+#pragma once
+// The plan-level operations around the insertions (thesis I.3, Fig 1.8, V.3.1): GRASP, UNGRASP,
+// PLACE-IN-VISE and REMOVE-FROM-VISE, compiled from the state the previous steps leave.
+//
+// The compiler walks a plan step by step with a PlanState: the scene as the plan has left it so
+// far (each part's nominal pose and its uncertainty, in the table, the vise or the hand), what the
+// hand holds and with which grasp, what the vise clamps. Each step plans its motions from that
+// state (grasps from the pick-and-place planner, planner/pickplace; transfers that rise above
+// everything between, checked by swept-volume intersection) and updates it. An INSERT sees the
+// state as a scene whose held part is placed in HAND and whose hand starts at the insertion's
+// start pose (InsertStart), which a transfer reaches first.
+//
+// Motions are written in the table's frame (LOCAL-REF = T): MOVE X/Y/Z/R TO, guarded by the
+// emergency stop (they should touch nothing: (COND ((CONTACT?) (ERROR)))), G and VG unguarded
+// (they have no force channel) and checked afterwards by their readings.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/model/scenario.h"
+#include "planner/feedback/error_policy.h"
+#include "planner/feedback/motion_plan.h"
+#include "planner/feedback/peg_in_hole_planner.h"
+
+namespace lama::feedback {
+
+// The grasp the hand holds a part with.
+struct HeldGrasp {
+  int part = -1;
+  RigidTransform X_HP;               // nominal pose of the part in the hand
+  PlacementUncertainty uncertainty;  // of that pose (V.2.1)
+  std::string gset;                  // "LGSET[3] of PIN", for comments
+};
+
+struct PlanState {
+  SceneModel scene;  // placements as the plan leaves them; scene.hand is where the hand is
+  HeldGrasp held;    // held.part < 0: the hand is empty
+  int clamped = -1;  // the part the vise's jaws clamp, or -1
+
+  RigidTransform X_WH() const;
+  void SetHand(const RigidTransform& X_WH, double opening);
+  // The part's nominal pose in W.
+  RigidTransform PartPose(int part) const;
+};
+
+// The state at the start of the plan: the part the scene places in HAND is held (with its
+// placement as the grasp), the part it places in the VISE is clamped when the jaws are closed on
+// it.
+PlanState InitialPlanState(const Scenario& scenario);
+
+// The scenario an INSERT is planned in: the state's scene, the held part placed in HAND.
+Scenario ScenarioAt(const Scenario& scenario, const PlanState& state);
+
+// What a pick-and-place step compiles to.
+struct StepPlan {
+  std::vector<PlannedMotion> motions;
+  std::vector<std::string> notes;  // ";;; " lines for the program (why this grasp, this pose)
+  nlohmann::json info;             // for the predictions file
+};
+
+// GRASP OBJ: [P] (`next` is the following plan step: a PLACE-IN-VISE's destination constrains
+// the grasp, IV.1.3).
+StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                       const AssemblyStep* next, const ErrorPolicy& policy);
+StepPlan PlanPlaceInViseStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                             const ErrorPolicy& policy);
+StepPlan PlanUngraspStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                         const ErrorPolicy& policy);
+StepPlan PlanRemoveFromViseStep(PlanState* state, const Scenario& scenario,
+                                const AssemblyStep& step, const ErrorPolicy& policy);
+
+// Before an INSERT: moves the hand from where it is to the insertion's start (the held feature
+// on the fixed one's axis, its mouth `standoff` before the fixed one's free end) and records the
+// hand there. A held part already at such a pose (a scene that starts there) needs no transfer.
+StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                            const ErrorPolicy& policy);
+// After an INSERT: the held part where the operation leaves it (nominally mated at the last
+// motion's end), the hand there.
+void AfterInsert(PlanState* state, const OperationPlan& op);
+
+// The MOVE motions of a transfer of the hand (and what it holds) from where it is to X_WH_goal:
+// rise above everything between, turn, travel, descend. Each segment's swept volume is intersected
+// with the world (the held part and `ignore_part` left out) and must meet nothing.
+std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
+                                    const AssemblyStep& step, const RigidTransform& X_WH_goal,
+                                    const std::string& label, const ErrorPolicy& policy,
+                                    int ignore_part = -1);
+
+}  // namespace lama::feedback
