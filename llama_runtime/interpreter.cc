@@ -564,6 +564,7 @@ Value Interpreter::DoMotion(const Expr& e) {
     if (const GroundTruth* gt = robot_.ground_truth()) {
       rec.has_ground_truth = true;
       rec.contacts = gt->LastMotionContacts();
+      rec.part_poses = gt->PartPoses();
     }
     trace_->OnMotion(rec);
   }

@@ -1,5 +1,6 @@
 #include "llama_runtime/predictions.h"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -119,10 +120,18 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
       pm.source.col = 0;
       if (m.contains("label")) pm.step = r.String(m, path, "label");
       if (m.contains("expected_termination")) {
+        // One termination, or alternatives separated by '|' ("POSITION|TIME").
         const std::string t = r.String(m, path, "expected_termination");
-        const std::optional<Termination> term = TerminationFromString(t);
-        if (!term) r.Fail(path + ".expected_termination", "expected POSITION, FORCE or TIME");
-        pm.expected.push_back(*term);
+        std::size_t from = 0;
+        while (from <= t.size()) {
+          const std::size_t bar = std::min(t.find('|', from), t.size());
+          const std::optional<Termination> term = TerminationFromString(t.substr(from, bar - from));
+          if (!term)
+            r.Fail(path + ".expected_termination",
+                   "expected POSITION, FORCE or TIME (or alternatives joined by '|')");
+          pm.expected.push_back(*term);
+          from = bar + 1;
+        }
       }
       const std::string axis_name = m.contains("axis") ? r.String(m, path, "axis") : "X";
       const json& contacts = r.Array(m, path, "contacts");

@@ -1,5 +1,7 @@
 #include "llama_runtime/trace.h"
 
+#include <cmath>
+
 namespace lama::llama {
 
 using nlohmann::json;
@@ -75,7 +77,16 @@ json ToJson(const MotionRecord& r, const RobotModel& robot) {
                           {"first_time_s", c.first_time_s},
                           {"axes_at_first", AxesToJson(c.axes_at_first, robot)}});
     }
-    out["ground_truth"] = {{"contacts", contacts}};
+    // Each part's true pose at the end: position (in) and rotation as a quaternion (w x y z).
+    json poses = json::array();
+    for (const RigidTransform& X : r.part_poses) {
+      const Eigen::Vector3d p = X.translation();
+      const Eigen::Quaterniond q(X.rotation());
+      auto r5 = [](double v) { return std::round(v * 1e5) / 1e5 + 0.0; };
+      poses.push_back(
+          {r5(p.x()), r5(p.y()), r5(p.z()), r5(q.w()), r5(q.x()), r5(q.y()), r5(q.z())});
+    }
+    out["ground_truth"] = {{"contacts", contacts}, {"part_poses", poses}};
   }
   return out;
 }

@@ -29,6 +29,7 @@ struct MotionRecord {
   MotionResult result;
   bool has_ground_truth = false;
   std::vector<ObservedContact> contacts;  // ground truth
+  std::vector<RigidTransform> part_poses;  // ground truth at the motion's end, in scene order
 };
 
 class TraceSink {

@@ -48,6 +48,14 @@ bool ChildPairFilter(const btCollisionShape* a, const btCollisionShape* b) {
   return ShapesMayTouch(a, b);
 }
 
+// Rolling and spinning resistance against fixed bodies (the table, the pedestal, fixtures), as a
+// length (m): a numerical stabilizer, not a measured coefficient. A cylinder lying on the table
+// touches it along a line that Bullet holds with a few manifold points; yawed off the table's axes
+// a 0.161 in pin then rolls away, accelerating (to 7 in in 5 s; in 19 of 20 sampled poses with
+// none, 1 of 20 with 1e-4 m, none with 2e-4 m: docs/physics.md). Contacts between moving bodies
+// (the fits, a part clamped in the jaws) get none, so the insertion physics is unchanged.
+constexpr double kStaticRollingResistanceM = 2e-4;
+
 // Friction per pair of materials (the scene's table), restitution zero: the parts are steel,
 // iron and aluminium moved slowly; nothing bounces in the thesis's world.
 bool OnContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
@@ -58,6 +66,10 @@ bool OnContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int
     cp.m_combinedFriction = t0->friction->Get(t0->material, t1->material);
   }
   cp.m_combinedRestitution = 0.0;
+  if (w0->getCollisionObject()->isStaticObject() || w1->getCollisionObject()->isStaticObject()) {
+    cp.m_combinedRollingFriction = kStaticRollingResistanceM;
+    cp.m_combinedSpinningFriction = kStaticRollingResistanceM;
+  }
   return true;
 }
 

@@ -681,7 +681,7 @@ class Planner {
     // and resolution, it stuck.
     const double tol =
         scenario_.robot.axis(Axis::kX).accuracy + 2 * scenario_.robot.axis(Axis::kX).resolution;
-    m.expected_termination = "POSITION";
+    m.expected_termination = "POSITION|TIME";
     m.after.push_back(fmt::format(
         "(COND ((< (GETMF 'XPOS) {}) (ERROR \"{}: stuck short of the depth\" (GETMF 'XPOS))))",
         Num(x_end - tol), m.label));

@@ -426,7 +426,7 @@ StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const Assembl
            fmt::format("close to {:.4g} - {:.4g}: past the part so that the "
                        "fingers stop on it with the grip force",
                        c->opening, squeeze));
-  close.expected_termination = "TIME";
+  close.expected_termination = "FORCE";  // the sim ends a close when both sides touch
   close.questions.clear();
   const double tol = 2 * g_acc + 2 * g_res + 0.005;
   close.after.push_back(WidthCheck("GPOS", c->opening, tol, label, "the fingers"));
@@ -535,7 +535,7 @@ StepPlan PlanPlaceInViseStep(PlanState* state, const Scenario& scenario, const A
            fmt::format("close the jaws to {:.4g} - {:.4g}: past the part, so "
                        "that they stop on it with the vise's grip",
                        diameter, squeeze));
-  close.expected_termination = "TIME";
+  close.expected_termination = "FORCE";  // the sim ends a close when both sides touch
   close.questions.clear();
   const double tol = 2 * vg_acc + 2 * robot.axis(Axis::kVG).resolution + 0.005;
   close.after.push_back(WidthCheck("VGPOS", diameter, tol, label, "the jaws"));

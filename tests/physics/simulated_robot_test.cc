@@ -218,6 +218,22 @@ TEST(SimulatedRobotTest, GraspsThePinFromTheTableAndLetsItGo) {
   EXPECT_NEAR(r->PartPoses()[static_cast<std::size_t>(pin)].translation().z(), 0.0805, 0.002);
 }
 
+// A pin lying on the table at a sampled pose (yawed off the table's axes within its 2 deg) stays
+// where it was put: without the rolling resistance against fixed bodies (collision_hooks.cc) it
+// rolled away, accelerating, for 19 of 20 seeds.
+TEST(SimulatedRobotTest, APinLyingOnTheTableStaysPut) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SimulationOptions o;
+    o.seed = seed;
+    auto r = MakeSimulatedLittleRobot(PistonStart(), o);
+    const int pin = r->scene().FindPart("PISTON-PIN");
+    const Eigen::Vector3d p0 = r->PartPoses()[static_cast<std::size_t>(pin)].translation();
+    r->Hold(3.0);
+    const Eigen::Vector3d p1 = r->PartPoses()[static_cast<std::size_t>(pin)].translation();
+    EXPECT_LT((p1 - p0).norm(), 0.002) << "seed " << seed;
+  }
+}
+
 TEST(SimulatedRobotTest, OpeningTheViseReleasesThePin) {
   auto r = MakeSimulatedLittleRobot(RodOnPin(), NoNoise());
   const int pin = r->scene().FindPart("PISTON-PIN");
