@@ -1,11 +1,14 @@
 // Feedback planner speed (issue #7): compiling the rod-on-pin INSERT (one PEG-IN-HOLE: DROP-INTO,
-// MATE, PUSH-INTO; 9 motions, each simulated from 5-7 poses of the uncertainty range) into LLAMA.
-// The issue's goal is the piston plan of Fig 1.8 under 2 s on one core; until GRASP / vise steps
-// compile (issue #6), this measures the one operation that does, with its intersection counts.
+// MATE, PUSH-INTO; 9 motions, each simulated from 5-7 poses of the uncertainty range) into LLAMA,
+// and the first half of the piston plan (Fig 1.8's steps 1-6: two GRASPs with their grasp sets,
+// PLACE-IN-VISE, two UNGRASPs, the transfer and a partial INSERT; 35 motions). The issue's goal is
+// the whole piston plan under 2 s on one core; it compiles up to its second INSERT (see
+// docs/strategies.md), so the first half is what is measured.
 // Run: build/release/bench/feedback_bench
 //
-//   BM_CompileRodOnPin   strategy library + scenario loaded once; Compile() per iteration
-//   BM_LoadAndCompile    the whole `lama compile` work: loading the scenario and the library too
+//   BM_CompileRodOnPin     strategy library + scenario loaded once; Compile() per iteration
+//   BM_LoadAndCompile      the whole `lama compile` work: loading the scenario and the library too
+//   BM_CompilePistonOnPin  scenarios/piston_on_pin.yaml, Compile() per iteration
 
 #include <benchmark/benchmark.h>
 
@@ -42,6 +45,20 @@ void BM_LoadAndCompile(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadAndCompile)->Unit(benchmark::kMillisecond);
+
+void BM_CompilePistonOnPin(benchmark::State& state) {
+  const Scenario scenario = LoadScenario(LAMA_SOURCE_DIR "/scenarios/piston_on_pin.yaml");
+  const StrategyLibrary library = StrategyLibrary::LoadDirectory(kLibrary);
+  std::size_t motions = 0;
+  for (auto _ : state) {
+    CompileResult r = Compile(scenario, library, {}, "scenarios/piston_on_pin.yaml");
+    motions = 0;
+    for (const auto& op : r.predictions.at("operations")) motions += op.at("motions").size();
+    benchmark::DoNotOptimize(r.program);
+  }
+  state.counters["motions"] = static_cast<double>(motions);
+}
+BENCHMARK(BM_CompilePistonOnPin)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lama::feedback

@@ -158,7 +158,24 @@ class FrameProducer {
   void Offer(const WorldSnapshot& w) {
     forces_.push_back(
         render::ForceSample{w.time_s, w.reading.x, w.reading.y, w.reading.z, w.reading.r});
-    if (!w.contacts.empty()) focus_ = w.contacts.front().point_T;
+    // The close-up follows where something happens: a contact between moving things (not a part
+    // resting on the table or a fixture); a second after the last one, the finger tips.
+    bool seen = false;
+    for (const ContactRecord& c : w.contacts) {
+      auto fixed = [](const std::string& n) {
+        return n.rfind("TABLE", 0) == 0 || n.rfind("FIXTURE", 0) == 0;
+      };
+      if (fixed(c.a) || fixed(c.b)) continue;
+      focus_ = c.point_T;
+      focus_time_s_ = w.time_s;
+      seen = true;
+      break;
+    }
+    if (!seen && (!focus_ || w.time_s - focus_time_s_ > 1.0)) {
+      focus_ = Eigen::Vector3d(w.true_axes[static_cast<std::size_t>(Axis::kX)],
+                               w.true_axes[static_cast<std::size_t>(Axis::kY)],
+                               w.true_axes[static_cast<std::size_t>(Axis::kZ)]);
+    }
     if (!recorder_->WantsFrame(w.time_s)) return;
     last_ = ToRender(w);
     recorder_->Offer(last_);
@@ -222,6 +239,7 @@ class FrameProducer {
   std::vector<render::ForceSample> forces_;
   const StatementTracker* tracker_ = nullptr;
   std::optional<Eigen::Vector3d> focus_;
+  double focus_time_s_ = -1e300;
   render::RenderSnapshot last_;
 };
 
