@@ -409,5 +409,28 @@ TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsInTheSimulator) {
   EXPECT_NE(r.out.find("finished after"), std::string::npos) << r.out;
 }
 
+// Faults the generated grasp checks catch (issue #9): a pin that is not there, or 0.3 in off its
+// declared place, leaves the fingers closed on nothing - a located ERROR at the GRASP's check, the
+// run's exit 1; a missing piston the same at the second GRASP.
+TEST(FeedbackPickPlaceTest, TheGraspChecksCatchMissingAndMisplacedParts) {
+  const fs::path dir = fs::temp_directory_path() / "lama_feedback_pp_faults";
+  struct Case {
+    std::string fault, message;
+  };
+  for (const Case& c :
+       {Case{"missing:PISTON-PIN", "GRASP/PISTON-PIN: the fingers closed on nothing"},
+        Case{"offset:PISTON-PIN=0,0.3,0", "GRASP/PISTON-PIN: the fingers closed on nothing"},
+        Case{"missing:PISTON", "GRASP/PISTON: the fingers closed on nothing"}}) {
+    fs::remove_all(dir);
+    const testing::CliResult r =
+        testing::RunLama({"run", Src("scenarios/piston_on_pin.yaml"), "--seed", "1", "--out",
+                          dir.string(), "--inject", c.fault});
+    EXPECT_EQ(r.exit_code, 1) << c.fault << r.out << r.err;
+    const std::string result = ReadFile((dir / "result.json").string());
+    EXPECT_NE(result.find(c.message), std::string::npos) << c.fault << result;
+    EXPECT_NE(result.find("\"line\""), std::string::npos) << result;
+  }
+}
+
 }  // namespace
 }  // namespace lama::feedback
