@@ -28,7 +28,7 @@ struct MotionRecord {
   MotionRequest request;
   MotionResult result;
   bool has_ground_truth = false;
-  std::vector<ObservedContact> contacts;  // ground truth
+  std::vector<ObservedContact> contacts;   // ground truth
   std::vector<RigidTransform> part_poses;  // ground truth at the motion's end, in scene order
 };
 
