@@ -692,6 +692,46 @@ class Planner {
     m.guard_parameter = "inserting-force";
     pos_.x() = m.end;
     out_->motions.push_back(std::move(m));
+    PlanOnPegProbes(e);
+  }
+
+  // After a partial push the hand's reading cannot tell whether the hole went onto the peg or the
+  // part slipped in the fingers while the hand went on. On the peg, the hole cannot move sideways
+  // by more than the clearance: probe +y then -y with the contact threshold; each must stop on the
+  // peg within the clearance + y's accuracy + two resolution steps of the fit's axis (reading 0),
+  // else the part is not on the peg (an ERROR).
+  void PlanOnPegProbes(const ExpandedStep& e) {
+    const AxisSpec& ay = scenario_.robot.axis(Axis::kY);
+    const double tol = setup_.radial_clearance + ay.accuracy + 2 * ay.resolution;
+    const double travel = Lateral() + tol;
+    double y = pos_.y();
+    for (const double sign : {1.0, -1.0}) {
+      PlannedMotion m = NewMotion(e, Axis::kY);
+      m.label += sign > 0 ? "/ON-PEG+" : "/ON-PEG-";
+      m.start = y;
+      PredictedContact pc;
+      pc.moving = FeatureName{Moving().part_name, Moving().component_name, "SIDE"};
+      pc.world = FeatureName{Fixed().part_name, Fixed().component_name, "SIDE"};
+      pc.axis_range = Interval(-tol, tol);
+      pc.role = ContactRole::kDesired;
+      pc.unavoidable = true;
+      m.contacts.push_back(pc);
+      m.amount = sign * (travel + (sign < 0 ? tol : 0.0));
+      m.end = m.start + m.amount;
+      m.must_contact = true;
+      m.expected_termination = "FORCE";
+      Classify(&m, true);
+      m.explain.push_back(fmt::format(
+          "is the hole on the peg? move y {} by up to {:.4g} (the lateral uncertainty + {:.4g}{}): "
+          "on it, the peg stops the hole within {:.4g} = clearance {:.4g} + y accuracy {:.4g} + 2 "
+          "x resolution of the fit's axis; a contact elsewhere, or none, means the part slipped "
+          "or missed",
+          sign > 0 ? "+" : "-", std::abs(m.amount), tol, sign > 0 ? "" : ", twice: back across",
+          tol, setup_.radial_clearance, ay.accuracy));
+      y = sign * tol;
+      out_->motions.push_back(std::move(m));
+    }
+    pos_.y() = -tol;
   }
 
   void PlanPush(const ExpandedStep& e, const MotionSpec& spec) {

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "llama_runtime/checker.h"
@@ -392,10 +394,12 @@ TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
   }
 }
 
-// The compiled program runs on the simulated robot to its end without noise: the pin is picked
-// up, clamped, let go; the piston picked up, carried and put partly on it (the goal is not
-// checked here: see the notes of issue #7 on the piston's curved boss).
-TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsInTheSimulator) {
+// The compiled program runs on the simulated robot without noise: the pin is picked up, clamped,
+// let go; the piston picked up, carried, landed on the pin and pushed - 35 motions - and then the
+// check after the partial push decides. Today the hole does not end on the pin (the piston's mouth
+// is on its curved side; docs/strategies.md), and that check must say so with a located ERROR
+// rather than let the program finish with the goal unmet.
+TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsAndItsCheckJudgesTheFit) {
   const fs::path dir = fs::temp_directory_path() / "lama_feedback_pp_run";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -404,9 +408,17 @@ TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsInTheSimulator) {
       testing::RunLama({"compile", Src("scenarios/piston_on_pin.yaml"), "-o", prog});
   ASSERT_EQ(c.exit_code, 0) << c.err;
   const testing::CliResult r = testing::RunLama(
-      {"exec", prog, "--scenario", Src("scenarios/piston_on_pin.yaml"), "--no-noise"});
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("finished after"), std::string::npos) << r.out;
+      {"exec", prog, "--scenario", Src("scenarios/piston_on_pin.yaml"), "--no-noise", "--json"});
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_GE(j.at("motions").get<int>(), 35) << r.out;
+  if (j.at("goal_met").get<bool>()) {
+    EXPECT_EQ(r.exit_code, 0) << r.out;  // the day the fit works
+  } else {
+    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+    EXPECT_NE(j.at("error").at("message").get<std::string>().find("PUSH-INTO/PUSH/ON-PEG"),
+              std::string::npos)
+        << r.out;
+  }
 }
 
 // Faults the generated grasp checks catch (issue #9): a pin that is not there, or 0.3 in off its
