@@ -87,6 +87,10 @@ struct PlacementUncertainty {
   double position_radius = 0.0;
   double z = 0.0;
   double angle = 0.0;
+  // A part held in the hand or clamped in the vise is centered along the holder's closing
+  // direction (H's x, V's y) to within `across` (in); < 0: `position_radius` there too. Set by the
+  // feedback planner for the grasps and clampings it plans (the scene format has no key for it).
+  double across = -1.0;
 };
 
 struct Placement {

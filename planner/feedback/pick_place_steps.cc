@@ -141,6 +141,7 @@ PlacementUncertainty GraspUncertainty(const Placement& pl, const RobotModel& rob
   u.z = pl.uncertainty.z + robot.axis(Axis::kZ).accuracy;
   u.angle = (kind == pickplace::GsetKind::kPgset1 ? pl.uncertainty.angle : 0.0) +
             robot.axis(Axis::kRZ).accuracy;
+  u.across = robot.axis(Axis::kG).accuracy;  // the fingers center it between them
   return u;
 }
 
@@ -546,6 +547,7 @@ StepPlan PlanPlaceInViseStep(PlanState* state, const Scenario& scenario, const A
   pl->frame = PlacementFrame::kVise;
   pl->X_FP = v.X_TV(v.angle).inverse() * *X_WP_dest;
   pl->uncertainty = state->held.uncertainty;
+  pl->uncertainty.across = robot.axis(Axis::kVG).accuracy;  // the jaws center it between them
   state->clamped = part;
   out.info = {
       {"vise_pose",
@@ -692,7 +694,7 @@ StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const As
   if (std::abs(Wrap(turn + kPi)) < std::abs(turn)) turn = Wrap(turn + kPi);
   const Eigen::Matrix3d R = RotationZ(turn) * X_WH.rotation();
   // The moving center on the axis, its mouth `standoff` out from the face.
-  const double u = s0.uncertainty.lateral;
+  const double u = s0.uncertainty.along_x();
   const double standoff = 2 * u + 0.01;
   const Eigen::Vector3d c_new = face + side * axis_f * (standoff + 0.5 * moving.length);
   // The hand: the moving center's offset from the hand, turned.
@@ -700,7 +702,7 @@ StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const As
   const RigidTransform X_goal(R, c_new - R * p_H_center);
   out.notes.push_back(fmt::format(
       "Approach: [{} {}] on [{} {}]'s axis, its mouth {:.4g} in out from the free end (2 x the "
-      "lateral uncertainty {:.4g} + 0.01).",
+      "uncertainty along the fit {:.4g} + 0.01).",
       moving.part_name, moving.component_name, fixed.part_name, fixed.component_name, standoff, u));
   try {
     for (PlannedMotion& m : Transfer(state, scenario, step, X_goal, step.op + "/APPROACH", policy))
@@ -708,7 +710,7 @@ StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const As
   } catch (const InfeasibleError& e) {
     throw InfeasibleError(fmt::format(
         "{}; the start of the insertion puts [{} {}] on [{} {}]'s axis with its mouth {:.4g} in "
-        "out from the free end, 2 x the lateral uncertainty ({}) + 0.01, and there the held part "
+        "out from the free end, 2 x the uncertainty along the fit ({}) + 0.01, and there the held part "
         "does not fit",
         e.what(), moving.part_name, moving.component_name, fixed.part_name, fixed.component_name,
         standoff, s0.uncertainty.explanation));
