@@ -26,7 +26,9 @@ placements:
   - part: PISTON
     constraints: ["(AGAINST (PISTON BODY TOP) (TABLE TOP))"]   # standing on its crown, cavity up
     near: [1.0, -1.5, 0]
-    uncertainty: {position: 0.02, angle: 5 deg}
+    # 1 deg about its axis: the pin-hole's direction has to be known well inside DROP-INTO's
+    # 0.1 rad (5.7 deg) tilt; at 5 deg the tilt could be anywhere from 0.01 to 0.19 rad.
+    uncertainty: {position: 0.02, angle: 1 deg}
   - part: PISTON-ROD
     constraints: ["(AGAINST (ROD PIN-END-CYL SIDE) (TABLE TOP))"]  # upright in the stand
     near: [-1.5, 0.0, 0]

@@ -131,19 +131,20 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   if (std::abs(along - u.lateral) > 1e-12) u.approach = along;
   u.vertical = u_peg.z + u_hole.z + robot.axis(Axis::kZ).accuracy;
   u.angle = u_peg.angle + u_hole.angle + robot.axis(Axis::kRZ).accuracy;
-  const std::string along_note =
-      u.approach >= 0 ? fmt::format(" across the fit ({:.4g} along it, where neither holder "
-                                    "centers the parts)",
-                                    u.approach)
-                      : "";
+  const std::string along_note = u.approach >= 0
+                                     ? fmt::format(
+                                           " across the fit ({:.4g} along it, where neither holder "
+                                           "centers the parts)",
+                                           u.approach)
+                                     : "";
   u.explanation = fmt::format(
       "lateral {:.4g} in{} = {} placement {:.4g} + {} placement {:.4g} + axis accuracy {:.4g}; "
       "vertical {:.4g} in = {:.4g} + {:.4g} + z accuracy {:.4g}; angle {:.4g} deg = {:.4g} + "
       "{:.4g} + rz accuracy {:.4g}",
       u.lateral, along_note, s.peg.part_name, toward(*peg_pl, y_R), s.hole.part_name,
-      toward(*hole_pl, y_R),
-      axis_xy, u.vertical, u_peg.z, u_hole.z, robot.axis(Axis::kZ).accuracy, ToDegrees(u.angle),
-      ToDegrees(u_peg.angle), ToDegrees(u_hole.angle), ToDegrees(robot.axis(Axis::kRZ).accuracy));
+      toward(*hole_pl, y_R), axis_xy, u.vertical, u_peg.z, u_hole.z, robot.axis(Axis::kZ).accuracy,
+      ToDegrees(u.angle), ToDegrees(u_peg.angle), ToDegrees(u_hole.angle),
+      ToDegrees(robot.axis(Axis::kRZ).accuracy));
   return s;
 }
 

@@ -97,10 +97,13 @@ class Planner {
     sim_ = BuildSimWorld(scenario_, setup_);
     pos_ = setup_.p_R_start;
     r_ = setup_.r_start;
+    steps_ = &steps;
     for (std::size_t i = 0; i < steps.size(); ++i) {
       const ExpandedStep* next = i + 1 < steps.size() ? &steps[i + 1] : nullptr;
+      step_index_ = i;
       PlanStep(steps[i], next);
     }
+    steps_ = nullptr;
   }
 
  private:
@@ -204,6 +207,67 @@ class Planner {
     }
   }
 
+  // How far the side of the cylinder the moving hole is cut across bulges out past the hole's rim
+  // (in): 0 when the mouth is flat (a hole along its host's axis, a host that is no cylinder, a
+  // peg).
+  double MouthBulge() const {
+    if (!setup_.hole_in_hand) return 0.0;
+    const Part& part = scenario_.scene.part(setup_.held_part);
+    const Component& c = part.component(Moving().component);
+    if (c.parent < 0) return 0.0;
+    const Component& hc = part.component(c.parent);
+    const Primitive& host = hc.primitive;
+    if (!host.is_cylindrical()) return 0.0;
+    const RigidTransform X_WHost = Moving().X_WC * c.X_PC.inverse() * hc.X_PC;
+    if (std::abs(Moving().X_WC.rotation().col(2).dot(X_WHost.rotation().col(2))) > 0.5) return 0.0;
+    const double r = std::min(Moving().radius, host.radius);
+    return host.radius - std::sqrt(host.radius * host.radius - r * r);
+  }
+
+  // The R axis of the first edge scan (a CONTACT motion along z with a center relation) among the
+  // steps after this one, before any turn back; -1 if none.
+  int EdgeScanAxisAhead() const {
+    if (steps_ == nullptr) return -1;
+    for (std::size_t i = step_index_ + 1; i < steps_->size(); ++i) {
+      const StrategyStep& s = *(*steps_)[i].step;
+      if (s.kind != StrategyStep::Kind::kMotion || s.motions.size() != 1) continue;
+      const MotionSpec& spec = s.motions[0];
+      if (spec.axis == Axis::kRZ && spec.guard == ForceGuard::kWith) return -1;
+      if (spec.axis == Axis::kZ && FindConstraint(s, "CONTACT") &&
+          CenterRelation(s, setup_.hole_in_hand))
+        return 2;
+    }
+    return -1;
+  }
+
+  // From the nominal pose shifted by `d` along R's axis k: land along x, back off as PlanEdge does,
+  // and scan both ways along `edge_axis`: does each scan meet the fixed part's side?
+  bool EdgesMeet(int k, double d, int edge_axis) {
+    const RelativeUncertainty saved = sim_.sampling;
+    sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
+    sim_.sampling.approach = 0.0;
+    MovingPose p = Translated(sim_, pose_, k, d);
+    const double search_x = std::abs(CenterR().x()) + Moving().length;
+    bool ok = true;
+    std::vector<PredictedContact> landing =
+        TranslationHistory(sim_, p, 0, search_x, 0.0, &out_->stats);
+    const Interval hit = MarkDesired(&landing);
+    if (hit.IsEmpty()) {
+      ok = false;
+    } else {
+      const double res = scenario_.robot.axis(Axis::kX).resolution;
+      p = Translated(sim_, p, 0, hit.lo - 2.5 * res);
+      const double search = Moving().radius + setup_.uncertainty.vertical;
+      for (double sign : {1.0, -1.0}) {
+        std::vector<PredictedContact> scan =
+            TranslationHistory(sim_, p, edge_axis, sign * search, 0.0, &out_->stats);
+        if (MarkDesired(&scan).IsEmpty()) ok = false;
+      }
+    }
+    sim_.sampling = saved;
+    return ok;
+  }
+
   double TorqueArm() const {
     // The guard torque acts at the moving part's farthest point from the hand's axis near the fit:
     // the component the hole is cut in (or the peg itself).
@@ -304,19 +368,59 @@ class Planner {
           "{}: {} has no legal displacement: {} and {} do not overlap under an uncertainty of "
           "{:.4g} in",
           e.step->loc.ToString(), e.Label(), e.step->such_that->ToString(), why2, E));
-    const double d = legal.Center();
+    // The midpoint leaves the most margin to both bounds (V.4), unless a later step rules it out
+    // (V.3.1's backward relaxation): the edge scans after the landing need the peg's tip inside the
+    // rim, and (found by sampling the range) do not get it from every legal shift. On a mouth cut
+    // in a curved side (the piston's pin-hole across its body) the landing sits on the bulge, and
+    // the farther out the steeper: there the shift is the one nearest the axis from which the scans
+    // still meet the peg with the lateral uncertainty to spare.
+    double d = legal.Center();
+    std::string why3;
+    if (const int edge_axis = EdgeScanAxisAhead(); edge_axis >= 0) {
+      const int n = 40;
+      Interval ok;
+      for (int i = 0; i <= n; ++i) {
+        const double di = legal.lo + (legal.hi - legal.lo) * i / n;
+        if (EdgesMeet(k, di, edge_axis)) ok = ok.Hull(Interval(di, di));
+      }
+      if (ok.IsEmpty())
+        throw InfeasibleError(fmt::format(
+            "{}: {}: from no legal displacement in [{}, {}] does the peg's tip land inside the rim "
+            "of [{} {}], so the edge scans that follow would meet nothing",
+            e.step->loc.ToString(), e.Label(), Num(legal.lo), Num(legal.hi), Moving().part_name,
+            Moving().component_name));
+      const double bulge = MouthBulge();
+      if (bulge > 0) {
+        // The bound of `ok` nearest the axis (the moving center at 0 after c[k] + d = 0).
+        const bool lo_nearer = std::abs(c[k] + ok.lo) < std::abs(c[k] + ok.hi);
+        const double inward = lo_nearer ? ok.lo + E : ok.hi - E;
+        d = ok.Contains(inward) ? inward : ok.Center();
+        why3 = fmt::format(
+            "the mouth is cut in a curved side that bulges {:.4g} in past its rim, so of the "
+            "shifts in [{}, {}] from which both edge scans meet the peg, the one {:.4g} (the "
+            "lateral uncertainty) in from the end nearest the axis,",
+            bulge, Num(ok.lo), Num(ok.hi), E);
+      } else if (!ok.Contains(d)) {
+        why3 = fmt::format(
+            "from the midpoint {} the edge scans would meet nothing, so the midpoint of the "
+            "shifts in [{}, {}] from which both do,",
+            Num(d), Num(ok.lo), Num(ok.hi));
+        d = ok.Center();
+      }
+    }
     PlannedMotion m = NewMotion(e, spec.axis);
     m.amount = d;
     m.end = m.start + d;
     m.contacts = TranslationHistory(sim_, pose_, k, d, m.start, &out_->stats);
     m.expected_termination = "POSITION";
     Classify(&m, !m.contacts.empty());
-    m.explain.push_back(
-        fmt::format("legal displacements [{}, {}]: {} puts the moving center on the {} side of 0 "
-                    "by {:.4g}; {}; "
-                    "the midpoint {} is chosen (V.4), putting the center at {}",
-                    Num(legal.lo), Num(legal.hi), e.step->such_that->ToString(),
-                    rel.side < 0 ? "-" : "+", E, why2, Num(d), Num(c[k] + d)));
+    m.explain.push_back(fmt::format(
+        "legal displacements [{}, {}]: {} puts the moving center on the {} side of 0 "
+        "by {:.4g}; {}; "
+        "{} {} is chosen{}, putting the center at {}",
+        Num(legal.lo), Num(legal.hi), e.step->such_that->ToString(), rel.side < 0 ? "-" : "+", E,
+        why2, why3.empty() ? std::string("the midpoint") : why3, Num(d),
+        why3.empty() ? " (V.4)" : "", Num(c[k] + d)));
     m.explain.push_back(m.contacts.empty()
                             ? "contact history: nothing can be touched, guard \"emergency-stop\""
                             : fmt::format("contact history: {} possible contact(s), guard "
@@ -355,6 +459,7 @@ class Planner {
   double NominalContact(int k, double sign, double search) {
     const RelativeUncertainty saved = sim_.sampling;
     sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
+    sim_.sampling.approach = 0.0;
     const double start = pos_[k];
     std::vector<PredictedContact> all =
         TranslationHistory(sim_, pose_, k, sign * search, start, &out_->stats);
@@ -424,9 +529,14 @@ class Planner {
     // The step's constraint names the contact: (CONTACT (PEG FRONT) (HOLE FRONT)), the fixed
     // cylinder's end face that faces the approach, even where the mouth first meets its edge.
     const bool top_faces = Fixed().X_WC.rotation().col(2).dot(setup_.approach_W) < 0;
+    // A mouth cut in a curved side: the peg's face meets that side or the hole's rim, and which of
+    // the two first is a matter of hundredths of an inch: the moving part's SIDE, either component.
+    const bool curved = MouthBulge() > 0;
     for (PredictedContact& c : m.contacts) {
-      if (c.role == ContactRole::kDesired && c.world.component == Fixed().component_name)
+      if (c.role != ContactRole::kDesired) continue;
+      if (c.world.component == Fixed().component_name)
         c.world.feature = top_faces ? "TOP" : "BOTTOM";
+      if (curved) c.moving = FeatureName{Moving().part_name, "*", "SIDE"};
     }
     bool ambiguous = false;
     for (const PredictedContact& c : m.contacts) ambiguous |= c.ambiguous;
@@ -445,6 +555,25 @@ class Planner {
     pose_ = Translated(sim_, pose_, 0, landed - pos_.x());
     pos_.x() = landed;
     landed_x_ = pos_.x();
+    landed_range_ = Interval(landed, landed);
+    if (MouthBulge() > 0) {
+      // On a curved mouth the depth the landing stops at depends on where on the bulge it lands:
+      // from the poses at the corners of the lateral and vertical range it ranges over this.
+      const RelativeUncertainty saved = sim_.sampling;
+      sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
+      sim_.sampling.approach = 0.0;
+      for (double dy : {-Lateral(), Lateral()}) {
+        for (double dz : {-setup_.uncertainty.vertical, setup_.uncertainty.vertical}) {
+          MovingPose p = Translated(sim_, Translated(sim_, pose_, 1, dy), 2, dz);
+          p = Translated(sim_, p, 0, -(landed - m.start));
+          std::vector<PredictedContact> h =
+              TranslationHistory(sim_, p, 0, search, m.start, &out_->stats);
+          const Interval hit = MarkDesired(&h);
+          if (!hit.IsEmpty()) landed_range_ = landed_range_.Hull(Interval(hit.lo, hit.lo));
+        }
+      }
+      sim_.sampling = saved;
+    }
     // The landing measured where the face is along x, to the x axis's resolution (V.2.1: a
     // contact reduces the uncertainty along its normal); across it nothing changed.
     sim_.sampling.approach = scenario_.robot.axis(Axis::kX).resolution;
@@ -468,6 +597,15 @@ class Planner {
     const double search = Moving().radius + setup_.uncertainty.vertical;
     Interval desired;
     PlannedMotion m = GuardedToContact(e, 2, rel.side, search, &desired);
+    // On a curved mouth the rim is an edge where the bulging side meets the hole, and it meets the
+    // peg's tip edge: which faces either contact is named by is not determined.
+    if (MouthBulge() > 0) {
+      for (PredictedContact& c : m.contacts) {
+        if (c.role != ContactRole::kDesired) continue;
+        c.moving = FeatureName{Moving().part_name, "*", "*"};
+        c.world.feature = "*";
+      }
+    }
     m.with = false;
     // The rim comes back onto the face mostly head on: the reaction is along the approach (x),
     // so XFORCE guards as well as the scan's own axis, both at the edge-finding force.
@@ -522,8 +660,17 @@ class Planner {
     // shift put it on.
     const double tilt = std::abs(r_ - setup_.r_start);
     const double x = landed_x_;
-    const double wall = sign * ((Moving().radius + x * std::sin(tilt)) / std::cos(tilt) -
-                                std::min(Fixed().radius, Moving().radius));
+    auto wall_at = [&](double xc) {
+      return sign * ((Moving().radius + xc * std::sin(tilt)) / std::cos(tilt) -
+                     std::min(Fixed().radius, Moving().radius));
+    };
+    const double wall = wall_at(x);
+    // On a curved mouth the landing's depth is only known to a range (PlanLanding): the wall moves
+    // with it.
+    const Interval walls =
+        Interval(wall, wall)
+            .Hull(Interval(wall_at(landed_range_.lo), wall_at(landed_range_.lo)))
+            .Hull(Interval(wall_at(landed_range_.hi), wall_at(landed_range_.hi)));
     // The peg's axis is known to the lateral uncertainty E; the rim riding up the edge (a wedge)
     // pushes the hole on by up to E more before the force shows (x gives way only as fast as its
     // servo): the contact range is the wall +- 2E, and the motion may go that far past it.
@@ -532,7 +679,7 @@ class Planner {
     PredictedContact pc;
     pc.moving = FeatureName{Moving().part_name, Moving().component_name, "SIDE"};
     pc.world = FeatureName{Fixed().part_name, Fixed().component_name, "SIDE"};
-    pc.axis_range = Interval(wall - 2 * E, wall + 2 * E);
+    pc.axis_range = Interval(walls.lo - 2 * E, walls.hi + 2 * E);
     pc.role = ContactRole::kDesired;
     pc.unavoidable = true;
     m.contacts.push_back(pc);
@@ -559,10 +706,17 @@ class Planner {
         sign > 0 ? "+" : "-", search, E));
     m.explain.push_back(fmt::format(
         "tilted by {:.4g} rad with its center {:.4g} before the face, the hole's far wall meets "
-        "[{}]'s edge at y = ({:.4g} + x sin t) / cos t - {:.4g} = {}; the contact may begin within "
-        "2E of it, [{}, {}], and the motion goes to {}",
+        "[{}]'s edge at y = ({:.4g} + x sin t) / cos t - {:.4g} = {}{}; the contact may begin "
+        "within 2E of it, [{}, {}], and the motion goes to {}",
         tilt, -x, Fixed().part_name, Moving().radius, std::min(Fixed().radius, Moving().radius),
-        Num(wall), Num(pc.axis_range.lo), Num(pc.axis_range.hi), Num(m.end)));
+        Num(wall),
+        walls.hi - walls.lo > 1e-9
+            ? fmt::format(" (over [{}, {}]: on the curved mouth the landing stops with its center "
+                          "anywhere in [{}, {}] before the face)",
+                          Num(walls.lo), Num(walls.hi), Num(-landed_range_.hi),
+                          Num(-landed_range_.lo))
+            : std::string(),
+        Num(pc.axis_range.lo), Num(pc.axis_range.hi), Num(m.end)));
     pos_.x() += backoff_;
     pose_ = Translated(sim_, pose_, 0, backoff_sim_);
     out_->motions.push_back(std::move(m));
@@ -804,12 +958,15 @@ class Planner {
   const AssemblyStep& step_;
   const ErrorPolicy& policy_;
   OperationPlan* out_;
+  const std::vector<ExpandedStep>* steps_ = nullptr;
+  std::size_t step_index_ = 0;
   InsertSetup setup_;
   SimWorld sim_;
   MovingPose pose_;
   Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();  // hand readings in LOCAL-REF (nominal)
   double r_ = 0.0;
   double landed_x_ = 0.0;
+  Interval landed_range_;  // the landing's depth over the range of poses (a curved mouth)
   bool backed_off_ = false;
   double backoff_ = 0.0;
   double backoff_sim_ = 0.0;

@@ -139,8 +139,12 @@ PlacementUncertainty GraspUncertainty(const Placement& pl, const RobotModel& rob
   const double xy = std::max(robot.axis(Axis::kX).accuracy, robot.axis(Axis::kY).accuracy);
   u.position_radius = pl.uncertainty.position_radius + xy;
   u.z = pl.uncertainty.z + robot.axis(Axis::kZ).accuracy;
-  u.angle = (kind == pickplace::GsetKind::kPgset1 ? pl.uncertainty.angle : 0.0) +
-            robot.axis(Axis::kRZ).accuracy;
+  // Fingers on a lying cylinder's two end faces (LGSET[2]) do not turn it square against the
+  // table's friction either (measured: a pin yawed 0.0285 rad on the table is held at 0.0244,
+  // docs/physics.md), so it keeps its turn too.
+  const bool keeps_turn =
+      kind == pickplace::GsetKind::kPgset1 || kind == pickplace::GsetKind::kLgset2;
+  u.angle = (keeps_turn ? pl.uncertainty.angle : 0.0) + robot.axis(Axis::kRZ).accuracy;
   u.across = robot.axis(Axis::kG).accuracy;  // the fingers center it between them
   return u;
 }
@@ -710,7 +714,8 @@ StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const As
   } catch (const InfeasibleError& e) {
     throw InfeasibleError(fmt::format(
         "{}; the start of the insertion puts [{} {}] on [{} {}]'s axis with its mouth {:.4g} in "
-        "out from the free end, 2 x the uncertainty along the fit ({}) + 0.01, and there the held part "
+        "out from the free end, 2 x the uncertainty along the fit ({}) + 0.01, and there the held "
+        "part "
         "does not fit",
         e.what(), moving.part_name, moving.component_name, fixed.part_name, fixed.component_name,
         standoff, s0.uncertainty.explanation));

@@ -69,7 +69,7 @@ TEST(SceneLoaderTest, IncludesAndPlacements) {
   const Placement* piston = s.PlacementOf(s.FindPart("PISTON"));
   EXPECT_NEAR(piston->X_FP.rotation().col(2).z(), -1.0, 1e-12);
   EXPECT_NEAR(piston->X_FP.translation().z(), 0.275, 1e-12);
-  EXPECT_NEAR(piston->uncertainty.angle, Degrees(5), 1e-15);
+  EXPECT_NEAR(piston->uncertainty.angle, Degrees(1), 1e-15);
 }
 
 TEST(SceneLoaderTest, MillimetersAndAngleUnits) {

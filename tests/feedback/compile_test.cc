@@ -358,6 +358,14 @@ TEST(FeedbackPickPlaceTest, ThePistonPlansFirstHalfCompilesStepByStep) {
   EXPECT_NE(r.program.find("(MOVE X TO 2.0300"), std::string::npos) << r.program;
   // The partial insertion stops where the pin is 0.25 in the hole: center = 0.25 - 0.589 / 2.
   EXPECT_NE(r.program.find("(MOVE X TO -0.0445 WITH"), std::string::npos);
+  // The piston's pin-hole opens in its curved side, which bulges 0.0114 in past the rim: of the
+  // shifts after which both edge scans meet the pin ([-0.1254, -0.0521], by sampling), the one the
+  // lateral uncertainty 0.009 in from the end nearest the axis - not the legal range's midpoint
+  // -0.0952, from which the slide climbs the bulge.
+  EXPECT_NE(r.program.find("(CHANGE Y BY -0.0611 WHILE"), std::string::npos) << r.program;
+  EXPECT_NE(r.program.find("lateral 0.009 in across the fit (0.055 along it"), std::string::npos);
+  // The landing on a curved mouth touches the body's side or the hole's rim: either is desired.
+  EXPECT_NE(r.predictions.dump().find("\"PISTON/*/SIDE\""), std::string::npos);
   // Every transfer rises above the vise's jaws (top 1.2) before it travels.
   EXPECT_NE(r.program.find("(MOVE Z TO 1.3855"), std::string::npos);
   // The program reads back through the LLAMA checker.
@@ -395,11 +403,9 @@ TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
 }
 
 // The compiled program runs on the simulated robot without noise: the pin is picked up, clamped,
-// let go; the piston picked up, carried, landed on the pin and pushed - 35 motions - and then the
-// check after the partial push decides. Today the hole does not end on the pin (the piston's mouth
-// is on its curved side; docs/strategies.md), and that check must say so with a located ERROR
-// rather than let the program finish with the goal unmet.
-TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsAndItsCheckJudgesTheFit) {
+// let go; the piston picked up, carried, landed on the pin, mated and pushed 0.25 in onto it, the
+// probes after the push find it on the pin, and the piston is let go: the goal is met.
+TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfPutsThePistonOnThePin) {
   const fs::path dir = fs::temp_directory_path() / "lama_feedback_pp_run";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -410,15 +416,9 @@ TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfRunsAndItsCheckJudgesTheFit) {
   const testing::CliResult r = testing::RunLama(
       {"exec", prog, "--scenario", Src("scenarios/piston_on_pin.yaml"), "--no-noise", "--json"});
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_GE(j.at("motions").get<int>(), 35) << r.out;
-  if (j.at("goal_met").get<bool>()) {
-    EXPECT_EQ(r.exit_code, 0) << r.out;  // the day the fit works
-  } else {
-    EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-    EXPECT_NE(j.at("error").at("message").get<std::string>().find("PUSH-INTO/PUSH/ON-PEG"),
-              std::string::npos)
-        << r.out;
-  }
+  EXPECT_GE(j.at("motions").get<int>(), 37) << r.out;
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(j.at("goal_met").get<bool>()) << r.out;
 }
 
 // Faults the generated grasp checks catch (issue #9): a pin that is not there, or 0.3 in off its
