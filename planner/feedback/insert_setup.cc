@@ -129,6 +129,12 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   u.lateral = toward(*peg_pl, y_R) + toward(*hole_pl, y_R) + axis_xy;
   const double along = toward(*peg_pl, x_R) + toward(*hole_pl, x_R) + axis_xy;
   if (std::abs(along - u.lateral) > 1e-12) u.approach = along;
+  {
+    const Placement& pf = hole_held ? *peg_pl : *hole_pl;
+    const Eigen::Vector3d arm =
+        s.p_W_face - poses.X_WP[static_cast<std::size_t>(fixed.part)].translation();
+    u.fixed_swing = arm.head<2>().norm() * std::sin(pf.uncertainty.angle);
+  }
   u.vertical = u_peg.z + u_hole.z + robot.axis(Axis::kZ).accuracy;
   u.angle = u_peg.angle + u_hole.angle + robot.axis(Axis::kRZ).accuracy;
   const std::string along_note = u.approach >= 0

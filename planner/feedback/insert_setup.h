@@ -40,6 +40,10 @@ struct RelativeUncertainty {
   // in, along R's x alone once a contact along x has measured it (the landing); < 0: `lateral`.
   double approach = -1.0;
   double along_x() const { return approach >= 0 ? approach : lateral; }
+  // in: how far the fixed part's turn within its placement's angle swings its mating end sideways
+  // (arm from the part's origin x sin(angle)). Not part of `lateral`: the shift and the landing
+  // find the end where it is; the sideways contacts after them are met that much off the nominal.
+  double fixed_swing = 0.0;
   std::string explanation;
 };
 

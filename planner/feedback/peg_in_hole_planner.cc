@@ -376,7 +376,9 @@ class Planner {
     // still meet the peg with the lateral uncertainty to spare.
     double d = legal.Center();
     std::string why3;
-    if (const int edge_axis = EdgeScanAxisAhead(); edge_axis >= 0) {
+    const int edge_axis = EdgeScanAxisAhead();
+    // A flat mouth whose midpoint lets the scans meet needs no search (the common case: the rod).
+    if (edge_axis >= 0 && (MouthBulge() > 0 || !EdgesMeet(k, d, edge_axis))) {
       const int n = 40;
       Interval ok;
       for (int i = 0; i <= n; ++i) {
@@ -679,7 +681,8 @@ class Planner {
     PredictedContact pc;
     pc.moving = FeatureName{Moving().part_name, Moving().component_name, "SIDE"};
     pc.world = FeatureName{Fixed().part_name, Fixed().component_name, "SIDE"};
-    pc.axis_range = Interval(walls.lo - 2 * E, walls.hi + 2 * E);
+    const double sw = setup_.uncertainty.fixed_swing;
+    pc.axis_range = Interval(walls.lo - 2 * E - sw, walls.hi + 2 * E + sw);
     pc.role = ContactRole::kDesired;
     pc.unavoidable = true;
     m.contacts.push_back(pc);
@@ -707,7 +710,7 @@ class Planner {
     m.explain.push_back(fmt::format(
         "tilted by {:.4g} rad with its center {:.4g} before the face, the hole's far wall meets "
         "[{}]'s edge at y = ({:.4g} + x sin t) / cos t - {:.4g} = {}{}; the contact may begin "
-        "within 2E of it, [{}, {}], and the motion goes to {}",
+        "within 2E{} of it, [{}, {}], and the motion goes to {}",
         tilt, -x, Fixed().part_name, Moving().radius, std::min(Fixed().radius, Moving().radius),
         Num(wall),
         walls.hi - walls.lo > 1e-9
@@ -716,6 +719,9 @@ class Planner {
                           Num(walls.lo), Num(walls.hi), Num(-landed_range_.hi),
                           Num(-landed_range_.lo))
             : std::string(),
+        sw > 0 ? fmt::format(" + the swing {:.4g} of [{}]'s end over its placement's angle", sw,
+                             Fixed().part_name)
+               : std::string(),
         Num(pc.axis_range.lo), Num(pc.axis_range.hi), Num(m.end)));
     pos_.x() += backoff_;
     pose_ = Translated(sim_, pose_, 0, backoff_sim_);
@@ -856,7 +862,10 @@ class Planner {
   // else the part is not on the peg (an ERROR).
   void PlanOnPegProbes(const ExpandedStep& e) {
     const AxisSpec& ay = scenario_.robot.axis(Axis::kY);
-    const double tol = setup_.radial_clearance + ay.accuracy + 2 * ay.resolution;
+    // A fixed part turned within its placement's angle (a pin clamped askew) lets its end give by
+    // the swing that turn allows, and it may sit that far off the nominal axis.
+    const double sw = setup_.uncertainty.fixed_swing;
+    const double tol = setup_.radial_clearance + ay.accuracy + 2 * ay.resolution + sw;
     const double travel = Lateral() + tol;
     double y = pos_.y();
     for (const double sign : {1.0, -1.0}) {
@@ -878,10 +887,13 @@ class Planner {
       m.explain.push_back(fmt::format(
           "is the hole on the peg? move y {} by up to {:.4g} (the lateral uncertainty + {:.4g}{}): "
           "on it, the peg stops the hole within {:.4g} = clearance {:.4g} + y accuracy {:.4g} + 2 "
-          "x resolution of the fit's axis; a contact elsewhere, or none, means the part slipped "
+          "x resolution{} of the fit's axis; a contact elsewhere, or none, means the part slipped "
           "or missed",
           sign > 0 ? "+" : "-", std::abs(m.amount), tol, sign > 0 ? "" : ", twice: back across",
-          tol, setup_.radial_clearance, ay.accuracy));
+          tol, setup_.radial_clearance, ay.accuracy,
+          sw > 0 ? fmt::format(" + the swing {:.4g} of [{}]'s end over its placement's angle", sw,
+                               Fixed().part_name)
+                 : std::string()));
       y = sign * tol;
       out_->motions.push_back(std::move(m));
     }

@@ -208,6 +208,21 @@ TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {
   EXPECT_GT(j.at("contacts").at("matched").get<int>(), 3);
 }
 
+// The piston plan's first half (Fig 1.8 steps 1-6) under default noise: the pin picked up and
+// clamped, the piston picked up, mated on the pin, pushed 0.25 in onto it and let go, with every
+// desired contact observed (seeds 1..10 all pass: docs/strategies.md; three here).
+TEST(RunCliTest, ThePistonGoesOntoThePinUnderNoise) {
+  for (const char* seed : {"1", "2", "5"}) {
+    const std::string out = OutDir(std::string("piston_on_pin_") + seed);
+    CliResult r =
+        RunLama({"run", "scenarios/piston_on_pin.yaml", "--out", out, "--json", "--seed", seed});
+    EXPECT_EQ(r.exit_code, 0) << "seed " << seed << "\n" << r.out << r.err;
+    const json j = ReadJson(out + "/result.json");
+    EXPECT_TRUE(j.at("goal_met").get<bool>()) << "seed " << seed;
+    EXPECT_EQ(j.at("contacts").at("missed").get<int>(), 0) << "seed " << seed;
+  }
+}
+
 // Issue #9: faults the planner does not know of, caught by the checks it generated - a located
 // ERROR of the compiled program, never a crash or a hang.
 TEST(RunCliTest, EveryFaultKindIsCaughtByAGeneratedCheck) {

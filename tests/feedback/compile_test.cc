@@ -364,6 +364,10 @@ TEST(FeedbackPickPlaceTest, ThePistonPlansFirstHalfCompilesStepByStep) {
   // -0.0952, from which the slide climbs the bulge.
   EXPECT_NE(r.program.find("(CHANGE Y BY -0.0611 WHILE"), std::string::npos) << r.program;
   EXPECT_NE(r.program.find("lateral 0.009 in across the fit (0.055 along it"), std::string::npos);
+  // The pin is clamped with the yaw it had on the table (2 deg; the fingers on its ends do not
+  // square it): its tip, 0.275 in from its center, may sit 0.0098 in off. The probes after the
+  // push allow for it: clearance 0.0005 + y accuracy 0.005 + 2 x 0.001 + 0.0098.
+  EXPECT_NE(r.program.find("(COND ((CONTACT? Y -0.0173 0.0173))"), std::string::npos);
   // The landing on a curved mouth touches the body's side or the hole's rim: either is desired.
   EXPECT_NE(r.predictions.dump().find("\"PISTON/*/SIDE\""), std::string::npos);
   // Every transfer rises above the vise's jaws (top 1.2) before it travels.
