@@ -11,7 +11,7 @@ lama_library(lama_constraints
 lama_library(lama_model
   SOURCES model/yaml_io.cc model/scene_model.cc model/robot_model.cc model/scene_loader.cc
           model/robot_loader.cc model/scenario_loader.cc
-  DEPS lama_geometry lama_constraints lama_reader yaml-cpp)
+  DEPS lama_geometry lama_constraints lama_reader yaml-cpp fmt::fmt)
 
 # Constraints evaluated on actual poses (goal checks); needs the scene model.
 lama_library(lama_goal SOURCES constraints/goal.cc DEPS lama_model fmt::fmt)

@@ -93,6 +93,9 @@ struct SimulatedLittleRobot::Motion {
   };
   std::map<std::pair<SurfaceId, SurfaceId>, Seen> contacts;
   std::set<std::pair<SurfaceId, SurfaceId>> resting;  // touching when the motion began
+  // The hand's (and the held part's) contacts when the motion began: a motion stopped by force
+  // before it made a contact of its own was stopped by these.
+  std::map<std::pair<SurfaceId, SurfaceId>, Seen> at_start;
   bool first_in_world = false;  // no step had been taken: the first step shows the scene at rest
 };
 
@@ -663,6 +666,12 @@ void SimulatedLittleRobot::RecordContacts(Motion* motion) {
     if (!mine && motion->first_in_world && world_->step_count() <= 1) motion->resting.insert(key);
     if (!mine && motion->resting.count(key) > 0) continue;  // untouched by this motion
     const double force = c.normal_impulse_ns / dt;
+    if (mine) {
+      RecentContact& r = recent_contacts_[key];
+      r.last_time = world_->time_s();
+      r.max_force = force;
+      r.axes = TrueAxes();
+    }
     auto [it, inserted] = motion->contacts.try_emplace(key);
     if (inserted) {
       it->second.axes = TrueAxes();
@@ -727,6 +736,15 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
                            (c.b.body != hand_ && c.b.body != held && c.a.body < c.b.body);
       motion.resting.insert(a_first ? std::make_pair(c.a, c.b) : std::make_pair(c.b, c.a));
     }
+    // A contact can spring back for a step or two while the wrist still reads it: the last 5 ms.
+    for (const auto& [key, recent] : recent_contacts_) {
+      if (recent.last_time < world_->time_s() - 0.005) continue;
+      Motion::Seen& seen = motion.at_start[key];
+      seen.axes = recent.axes;
+      seen.first_time = recent.last_time;
+      seen.max_force = recent.max_force;
+    }
+    recent_contacts_.clear();
     motion.first_in_world = world_->step_count() == 0;
   }
 
@@ -806,6 +824,11 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
   result.end = ReadAxes();
   result.forces = reading_;
   result.end_time_s = TimeSeconds();
+  // Stopped by the wrist's reading before touching anything new (at once, or as a contact it began
+  // in sprang back): the contacts it began in are what it met.
+  if (result.termination == Termination::kForce && motion.contacts.empty()) {
+    motion.contacts = motion.at_start;
+  }
 
   last_contacts_.clear();
   for (const auto& [key, seen] : motion.contacts) {

@@ -24,6 +24,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -196,6 +197,14 @@ class SimulatedLittleRobot : public Robot, public GroundTruth {
   RigidTransform X_VP_clamped_;
 
   std::vector<ObservedContact> last_contacts_;
+  // The hand's (and held part's) contacts in the last steps of the previous motion, with the
+  // time each was last seen: what a motion stopped by force at once was stopped by.
+  struct RecentContact {
+    double last_time = 0.0;
+    double max_force = 0.0;
+    AxisValues axes{};
+  };
+  std::map<std::pair<physics::SurfaceId, physics::SurfaceId>, RecentContact> recent_contacts_;
   std::vector<RigidTransform> initial_poses_;  // true initial pose of every part
 };
 

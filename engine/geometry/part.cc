@@ -1,6 +1,9 @@
 #include "engine/geometry/part.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
@@ -94,6 +97,153 @@ void AccumulateMass(const MassProperties& piece, const RigidTransform& X_PC, dou
   total->com_P = com;
   total->inertia_com_P =
       I_total_O - mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());
+}
+
+namespace {
+
+// The interval of t for which p0 + t dir (in the primitive's frame) is inside the primitive, or
+// an empty one (first > second).
+std::pair<double, double> LineInterval(const Primitive& prim, const Eigen::Vector3d& p0,
+                                       const Eigen::Vector3d& dir) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTiny = 1e-12;
+  const std::pair<double, double> empty(kInf, -kInf);
+  double lo = -kInf, hi = kInf;
+  const Eigen::Vector3d hx = prim.HalfExtents();
+  auto slab = [&](int a) {
+    if (std::abs(dir[a]) < kTiny) {
+      if (std::abs(p0[a]) > hx[a]) hi = -kInf;
+      return;
+    }
+    double t0 = (-hx[a] - p0[a]) / dir[a], t1 = (hx[a] - p0[a]) / dir[a];
+    if (t0 > t1) std::swap(t0, t1);
+    lo = std::max(lo, t0);
+    hi = std::min(hi, t1);
+  };
+  if (prim.is_cylindrical()) {
+    slab(2);
+    // (p0x + t dx)^2 + (p0y + t dy)^2 <= r^2
+    const double a = dir.x() * dir.x() + dir.y() * dir.y();
+    const double b = 2 * (p0.x() * dir.x() + p0.y() * dir.y());
+    const double c = p0.x() * p0.x() + p0.y() * p0.y() - prim.radius * prim.radius;
+    if (a < kTiny) {
+      if (c > 0) return empty;
+    } else {
+      const double disc = b * b - 4 * a * c;
+      if (disc < 0) return empty;
+      const double sq = std::sqrt(disc);
+      lo = std::max(lo, (-b - sq) / (2 * a));
+      hi = std::min(hi, (-b + sq) / (2 * a));
+    }
+  } else {
+    for (int a = 0; a < 3; ++a) slab(a);
+  }
+  if (lo > hi) return empty;
+  return {lo, hi};
+}
+
+}  // namespace
+
+MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_g_cm3,
+                                     int cells_per_axis) {
+  MassProperties none;
+  const Component& h = part.component(hole);
+  if (h.parent < 0) return none;
+  const Component& host = part.component(h.parent);
+  std::vector<const Component*> siblings;  // the host's other holes
+  for (std::size_t i = 0; i < part.components.size(); ++i) {
+    const Component& c = part.components[i];
+    if (static_cast<int>(i) != hole && c.parent == h.parent && c.primitive.is_hole()) {
+      siblings.push_back(&c);
+    }
+  }
+  // Bounding boxes in P: a hole whose box corners are all in its (convex) host and whose box meets
+  // no sibling's box needs no correction; this skips the grid for every such hole.
+  auto box_P = [](const Component& c) {
+    const Eigen::Vector3d e = c.primitive.HalfExtents();
+    const Eigen::Vector3d extent = c.X_PC.rotation().cwiseAbs() * e;
+    return std::make_pair(Eigen::Vector3d(c.X_PC.translation() - extent),
+                          Eigen::Vector3d(c.X_PC.translation() + extent));
+  };
+  const Eigen::Vector3d e = h.primitive.HalfExtents();
+  const RigidTransform X_host_hole = host.X_PC.inverse() * h.X_PC;
+  bool inside = true;
+  for (int k = 0; k < 8 && inside; ++k) {
+    const Eigen::Vector3d corner((k & 1) ? e.x() : -e.x(), (k & 2) ? e.y() : -e.y(),
+                                 (k & 4) ? e.z() : -e.z());
+    inside = host.primitive.ContainsPoint(X_host_hole * corner);
+  }
+  bool overlaps = false;
+  const auto [lo, hi] = box_P(h);
+  for (const Component* s : siblings) {
+    const auto [slo, shi] = box_P(*s);
+    if ((lo.array() <= shi.array()).all() && (slo.array() <= hi.array()).all()) overlaps = true;
+  }
+  if (inside && !overlaps) return none;
+
+  // Columns along the hole's axis (z of its frame) on a grid over its cross-section: along each
+  // the host and the sibling holes are intervals, so the weight 1 - in_host / n (n the number of
+  // the host's holes a point is in, this one included) is constant between their ends and is
+  // integrated exactly; only the cross-section is sampled (midpoint rule).
+  std::vector<const Component*> others = {&host};
+  others.insert(others.end(), siblings.begin(), siblings.end());
+  std::vector<RigidTransform> X_other_hole;
+  for (const Component* o : others) X_other_hole.push_back(o->X_PC.inverse() * h.X_PC);
+  const double cell = std::sqrt(4.0 * e.x() * e.y()) / std::max(cells_per_axis, 2);
+  const int nx = std::max(2, static_cast<int>(std::ceil(2.0 * e.x() / cell)));
+  const int ny = std::max(2, static_cast<int>(std::ceil(2.0 * e.y() / cell)));
+  const double dA = (2.0 * e.x() / nx) * (2.0 * e.y() / ny);
+  double w_sum = 0.0;                                // sum of w dz (times dA below)
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();   // of w x dz, x in the hole's frame
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // of w x x^T dz
+  std::vector<std::pair<double, double>> in(others.size());
+  std::vector<double> cuts;
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      const double x = -e.x() + (i + 0.5) * 2.0 * e.x() / nx;
+      const double y = -e.y() + (j + 0.5) * 2.0 * e.y() / ny;
+      if (!h.primitive.ContainsPoint(Eigen::Vector3d(x, y, 0.0))) continue;
+      cuts = {-e.z(), e.z()};
+      for (std::size_t o = 0; o < others.size(); ++o) {
+        const Eigen::Vector3d p0 = X_other_hole[o] * Eigen::Vector3d(x, y, 0.0);
+        const Eigen::Vector3d dir = X_other_hole[o].rotation().col(2);
+        in[o] = LineInterval(others[o]->primitive, p0, dir);
+        for (const double t : {in[o].first, in[o].second}) {
+          if (t > -e.z() && t < e.z()) cuts.push_back(t);
+        }
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const double t0 = cuts[k], t1 = cuts[k + 1];
+        if (t1 <= t0) continue;
+        const double mid = 0.5 * (t0 + t1);
+        auto in_other = [&](std::size_t o) { return in[o].first <= mid && mid <= in[o].second; };
+        int holes = 1;
+        for (std::size_t o = 1; o < others.size(); ++o) holes += in_other(o) ? 1 : 0;
+        const double w = 1.0 - (in_other(0) ? 1.0 / holes : 0.0);
+        if (w == 0.0) continue;
+        const double L = t1 - t0, Lz = (t1 * t1 - t0 * t0) / 2,
+                     Lzz = (t1 * t1 * t1 - t0 * t0 * t0) / 3;
+        w_sum += w * L;
+        first += w * Eigen::Vector3d(x * L, y * L, Lz);
+        Eigen::Matrix3d m;
+        m << x * x * L, x * y * L, x * Lz, x * y * L, y * y * L, y * Lz, x * Lz, y * Lz, Lzz;
+        second += w * m;
+      }
+    }
+  }
+  const double dV_in3 = dA;
+  if (w_sum == 0.0) return none;
+  // The cloud's mass properties in the hole's frame, then placed in P.
+  const double kg_per_in3 = kCubicCmPerCubicInch * density_g_cm3 / 1000.0;
+  MassProperties m;
+  m.mass_kg = w_sum * dV_in3 * kg_per_in3;
+  m.com_P = first / w_sum;
+  const Eigen::Matrix3d cov = second / w_sum - m.com_P * m.com_P.transpose();
+  m.inertia_com_P = m.mass_kg * (cov.trace() * Eigen::Matrix3d::Identity() - cov);
+  MassProperties placed;
+  AccumulateMass(m, h.X_PC, 1, &placed);
+  return placed;
 }
 
 }  // namespace lama

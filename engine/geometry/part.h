@@ -34,7 +34,9 @@ struct Component {
 };
 
 // Mass properties of a part from its materials' densities; holes remove the mass of the volume
-// they cut from their host (their parent component).
+// they cut from their host (their parent component). Where holes of one host overlap, or a hole
+// reaches out of its host, the material is removed once and only where there was some
+// (HoleOverlapCorrection).
 struct MassProperties {
   double mass_kg = 0.0;
   Eigen::Vector3d com_P = Eigen::Vector3d::Zero();          // center of mass in P (in)
@@ -80,11 +82,20 @@ MassProperties PrimitiveMass(const Primitive& primitive, double density_g_cm3);
 // Sums (or, with sign -1, subtracts) `part` placed at X_PC into `total` (parallel axis theorem).
 void AccumulateMass(const MassProperties& part, const RigidTransform& X_PC, double sign,
                     MassProperties* total);
+// What subtracting hole `hole` (a component index) whole removes too much: the part of it outside
+// its host, and its share of the volume it has in common with the host's other holes (a point in
+// n holes is subtracted n times but removed once). Zero, exactly, for a hole inside its host that
+// overlaps no other hole of it; otherwise integrated exactly along the hole's axis, in columns on
+// a grid of square cells over its cross-section (cells_per_axis across a square one, by the
+// midpoint rule), in P, with density g/cm^3, to be added back (sign +1).
+MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_g_cm3,
+                                     int cells_per_axis = 64);
 
 template <typename DensityOf>
 MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
   MassProperties total;
-  for (const Component& c : components) {
+  for (std::size_t i = 0; i < components.size(); ++i) {
+    const Component& c = components[i];
     const std::string& mat = c.material.empty() ? material : c.material;
     // A hole removes its host's material.
     std::string removed = mat;
@@ -95,6 +106,10 @@ MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
     const double density = density_g_cm3(c.primitive.is_hole() ? removed : mat);
     AccumulateMass(PrimitiveMass(c.primitive, density), c.X_PC, c.primitive.is_hole() ? -1 : 1,
                    &total);
+    if (c.primitive.is_hole() && c.parent >= 0) {
+      AccumulateMass(HoleOverlapCorrection(*this, static_cast<int>(i), density),
+                     RigidTransform::Identity(), 1, &total);
+    }
   }
   return total;
 }

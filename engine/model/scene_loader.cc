@@ -1,5 +1,7 @@
 // Scene files: parts, materials, workcell, placements (docs/scenes.md).
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -670,6 +672,27 @@ void FinishScene(SceneBuilder* b) {
     CheckMaterial({}, s, p.material, p.loc, "part " + p.name);
     for (const Component& c : p.components) {
       CheckMaterial({}, s, c.material, c.loc, "component " + c.name);
+    }
+  }
+  for (std::size_t i = 0; i < s.parts.size(); ++i) {
+    const Part& p = s.parts[i];
+    const MassProperties m = s.PartMass(static_cast<int>(i));
+    double solids_kg = 0.0;  // without the holes
+    for (const Component& c : p.components) {
+      if (!c.primitive.is_hole())
+        solids_kg +=
+            PrimitiveMass(c.primitive, s.Density(c.material.empty() ? p.material : c.material))
+                .mass_kg;
+    }
+    // Overlapping holes are integrated on a grid (HoleOverlapCorrection: the piston to 0.1 %, but
+    // a cell's width at each edge where holes meet): a part left with less than 1 % of its solids'
+    // mass is taken to have none (a real part that thin is a sheet, not a solid with holes).
+    if (!(m.mass_kg > 1e-2 * solids_kg) || !std::isfinite(m.mass_kg) ||
+        !m.inertia_com_P.allFinite()) {
+      throw InputError(p.loc, fmt::format("part {} has no material left: its holes remove all "
+                                          "but {:.3g} g of its components' {:.3g} g; make the "
+                                          "holes smaller or fewer",
+                                          p.name, 1000 * m.mass_kg, 1000 * solids_kg));
     }
   }
   CheckMaterial({}, s, s.table.material, SourceLocation{s.file, 0, 0}, "the table");

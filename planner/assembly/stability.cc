@@ -48,7 +48,7 @@ SettleResult SettleOnPin(const SceneModel& scene, const SettleQuery& q) {
   R = Eigen::AngleAxisd(q.roll, axis).toRotationMatrix() * R;
   const RigidTransform X_WP(R, center - R * hole.X_PC.translation());
 
-  physics::PhysicsWorld world(scene, physics::WorldSettings{});
+  physics::PhysicsWorld world(scene, physics::WorldSettings{}, q.friction_scale);
   const BodyId pin_body = world.AddPart(q.peg_part, X_WPpeg);
   world.SetKind(pin_body, BodyKind::kKinematic);
   const BodyId part = world.AddPart(q.hole_part, X_WP);

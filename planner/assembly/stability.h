@@ -23,6 +23,11 @@ struct SettleQuery {
   double vise_angle = 0.0;  // rad: 0 the pin horizontal, -pi/2 pointing up
   double roll = 0.0;        // rad, about the pin's axis, from the orientation as held
   double seconds = 0.3;     // simulated
+  // Scales every friction coefficient. 0 by default: a part balanced over the pin can be held there
+  // by friction alone (the ENYA piston crown up, tilted 5 deg, stays on the oiled pin at mu 0.15;
+  // tests/assembly/stability_test.cc), a balance the first jolt undoes. Without friction the
+  // part stays only where the thesis's rule (VI.2) has it stay: center of mass below the pin.
+  double friction_scale = 0.0;
 };
 
 struct SettleResult {

@@ -873,7 +873,10 @@ class Planner {
       m.label += sign > 0 ? "/ON-PEG+" : "/ON-PEG-";
       m.start = y;
       PredictedContact pc;
-      pc.moving = FeatureName{Moving().part_name, Moving().component_name, "SIDE"};
+      // Askew on the peg by the swing or the hand's turn, the hole bears on it at its two ends,
+      // where its side meets the part's other faces (a piston's pin-hole: the body's side, the
+      // cavity's): any face of the holed part against the peg's side.
+      pc.moving = FeatureName{Moving().part_name, "*", "*"};
       pc.world = FeatureName{Fixed().part_name, Fixed().component_name, "SIDE"};
       pc.axis_range = Interval(-tol, tol);
       pc.role = ContactRole::kDesired;

@@ -28,7 +28,14 @@ TEST(StabilityTest, PistonOnAHorizontalPin) {
   q.roll = Degrees(180 + 5);
   const SettleResult over = SettleOnPin(s.scene, q);
   EXPECT_GT(over.turn_rad, Degrees(30)) << over.ToString();
-  std::cout << "held: " << held.ToString() << "\nupside down: " << over.ToString() << "\n";
+  // With the pin's friction (mu 0.15), the upside-down piston stays balanced: its center of mass
+  // is 0.064 in above the pin's axis, so 5 deg off gives a torque that friction on the 0.081 in
+  // pin holds. That is why SettleQuery leaves friction out by default.
+  q.friction_scale = 1.0;
+  const SettleResult balanced = SettleOnPin(s.scene, q);
+  EXPECT_LT(balanced.turn_rad, Degrees(5)) << balanced.ToString();
+  std::cout << "held: " << held.ToString() << "\nupside down: " << over.ToString()
+            << "\nupside down, with friction: " << balanced.ToString() << "\n";
 }
 
 // The planner with physics deciding stability gives Fig 1.8 again, and still refuses the piston

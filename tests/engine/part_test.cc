@@ -83,6 +83,56 @@ TEST(MassTest, OffsetPiecesMoveTheCenterOfMass) {
   EXPECT_NEAR(m.inertia_com_P(1, 1), 2 * (M / 6 + M), 1e-12);
 }
 
+TEST(MassTest, OverlappingHolesRemoveMaterialOnce) {
+  // Two 0.4 x 0.4 x 1 in box holes at x = -0.1 and 0.1 in a 1 in cube: together they remove
+  // 0.6 x 0.4 x 1 in^3, not 2 x 0.16 (the overlap 0.2 x 0.4 x 1 is removed once).
+  Part part;
+  part.material = "m";
+  part.components.push_back(MakeComponent("CUBE", Primitive::Cuboid(1, 1, 1), -1, {}));
+  for (double x : {-0.1, 0.1}) {
+    part.components.push_back(MakeComponent("HOLE", Primitive::Cuboid(0.4, 0.4, 1, true), 0,
+                                            RigidTransform(Eigen::Vector3d(x, 0, 0))));
+  }
+  part.UpdatePoses();
+  const MassProperties m = part.ComputeMass([](const std::string&) { return 1.0; });
+  const double kg_per_in3 = kCubicCmPerCubicInch / 1000;
+  EXPECT_NEAR(m.mass_kg, (1.0 - 0.24) * kg_per_in3, 1e-12);
+  EXPECT_LT(m.com_P.norm(), 1e-12);
+  // Izz: the cube's less the 0.6 x 0.4 box's (the midpoint rule leaves out each cell's own
+  // inertia, d^2 / 12 of its mass: 1e-5 relative here).
+  const double Izz = kg_per_in3 * (2.0 / 12 - 0.24 * (0.36 + 0.16) / 12);
+  EXPECT_NEAR(m.inertia_com_P(2, 2), Izz, 1e-4 * Izz);
+}
+
+TEST(MassTest, ThroughHoleAcrossACylinderRemovesOnlyWhatIsThere) {
+  // A hole of radius 0.3 across a cylinder of radius 0.5, as long as its diameter: its ends lie
+  // partly outside the curved side, and only what is inside is removed. The exact volume of a
+  // cylinder of radius r through one of radius R (axes crossing at right angles) is
+  // 4 * integral over |u| <= r of sqrt(r^2 - u^2) sqrt(R^2 - u^2) du (by the midpoint rule here).
+  Part part;
+  part.material = "m";
+  part.components.push_back(MakeComponent("BODY", Primitive::Cylinder(0.5, 1), -1, {}));
+  part.components.push_back(
+      MakeComponent("PIN-HOLE", Primitive::Cylinder(0.3, 1, true), 0,
+                    RigidTransform::FromAnglesOffset({0, kPi / 2, 0}, {0, 0, 0})));
+  part.UpdatePoses();
+  const MassProperties m = part.ComputeMass([](const std::string&) { return 1.0; });
+  const double r = 0.3, R = 0.5;
+  double removed = 0.0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double u = -r + (i + 0.5) * 2 * r / n;
+    removed += 4 * std::sqrt(r * r - u * u) * std::sqrt(R * R - u * u) * 2 * r / n;
+  }
+  const double kg_per_in3 = kCubicCmPerCubicInch / 1000;
+  const double whole_hole = kPi * r * r * 1.0;
+  EXPECT_LT(removed, whole_hole);  // the ends outside the side are not material
+  // Within 1 % of those ends; subtracting the whole hole would be
+  // off by all of them.
+  EXPECT_NEAR(m.mass_kg, (kPi * R * R - removed) * kg_per_in3,
+              1e-2 * (whole_hole - removed) * kg_per_in3);
+}
+
 // The piston-rod of thesis II.3, once with LINK offsets and once with AGAINST / ALIGNED.
 constexpr const char* kRodByLinks = R"(
 materials: {al: {density: 2.7}}

@@ -95,6 +95,19 @@ parts:
   EXPECT_LT((a.component(1).X_parent_C.rotation() - R).cwiseAbs().maxCoeff(), 1e-12);
 }
 
+TEST(SceneLoaderTest, APartWhoseHolesRemoveEverythingIsRefused) {
+  // Four holes, each full along x only (so each is accepted), that together leave nothing.
+  std::string yaml = std::string(kHeader) + "    components:\n" +
+                     "      - {name: CUBE, type: cuboid, size: [1, 1, 1]}\n";
+  int k = 0;
+  for (const char* yz : {"0.2, 0.2", "0.2, -0.2", "-0.2, 0.2", "-0.2, -0.2"}) {
+    yaml += "      - {name: H" + std::to_string(k++) +
+            ", type: cuboid-hole, size: [1, 0.6, 0.6], link: {to: CUBE, offset: [0, " + yz +
+            "]}}\n";
+  }
+  ExpectError(yaml, 3, 5, "part A has no material left");
+}
+
 TEST(SceneLoaderTest, LocatedErrors) {
   const std::string h = kHeader;
   ExpectError(h + "    components: [{name: X, type: cone, size: [1, 1, 1]}]\n", 5, 34,
