@@ -22,8 +22,9 @@ struct CompileResult {
   std::vector<OperationPlan> operations;
 };
 
-// Compiles the scenario's plan (or its description when it has no plan). Operations other than
-// INSERT need grasps and paths (issue #6) and are refused with a clear message for now.
+// Compiles the scenario's plan (or its description when it has no plan): GRASP, UNGRASP,
+// PLACE-IN-VISE and REMOVE-FROM-VISE with their grasps and paths (issue #6), INSERT by the
+// strategies.
 // `scenario_name` is how the scenario is named in the program's comments and the predictions.
 CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                       const ErrorPolicy& policy, const std::string& scenario_name);

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/common/error.h"
+#include "engine/common/units.h"
 #include "engine/model/loader.h"
 #include "llama_runtime/checker.h"
 #include "planner/feedback/compiler.h"
@@ -389,6 +390,46 @@ TEST(FeedbackPickPlaceTest, TheNumbersFollowThePinsLength) {
   // is at V x 0.25 - 0.245: the hand above T x 2.005.
   EXPECT_NE(r.program.find("(MOVE G TO 0.4760)"), std::string::npos) << r.program;
   EXPECT_NE(r.program.find("(MOVE X TO 2.0050"), std::string::npos) << r.program;
+}
+
+// The predicted end of the motion labelled `label` (predictions.json: every operation's motions).
+double PredictedEnd(const CompileResult& r, const std::string& label) {
+  for (const auto& op : r.predictions.at("operations")) {
+    for (const auto& m : op.at("motions")) {
+      if (m.at("label") == label) return m.at("end").get<double>();
+    }
+  }
+  throw std::runtime_error("no motion " + label);
+}
+
+TEST(FeedbackPickPlaceTest, TheGraspFollowsTheCavity) {
+  // A shallower cavity (0.45 -> 0.41 deep, still open at the skirt's end) leaves a thicker crown:
+  // the piston is heavier and its center of mass nearer the crown, and the hand, which grasps it
+  // as near the center of gravity as its legal range allows (IV.6), goes that much lower (the
+  // crown faces down on the table).
+  const std::string path = VariantScenario(
+      "shallow_cavity",
+      {{"size: [0.34, 0.14, 0.45]\n        link: {to: BODY, offset: [0, 0, -0.05]}",
+        "size: [0.34, 0.14, 0.41]\n        link: {to: BODY, offset: [0, 0, -0.07]}"},
+       {"length: 0.45\n        link: {to: BODY, offset: [0, 0.07, -0.05]}",
+        "length: 0.41\n        link: {to: BODY, offset: [0, 0.07, -0.07]}"},
+       {"length: 0.45\n        link: {to: BODY, offset: [0, -0.07, -0.05]}",
+        "length: 0.41\n        link: {to: BODY, offset: [0, -0.07, -0.07]}"}},
+      "piston_on_pin.yaml");
+  const Scenario base_s = LoadScenario(Src("scenarios/piston_on_pin.yaml"));
+  const Scenario var_s = LoadScenario(path);
+  const MassProperties m0 = base_s.scene.PartMass(base_s.scene.FindPart("PISTON"));
+  const MassProperties m1 = var_s.scene.PartMass(var_s.scene.FindPart("PISTON"));
+  // 0.04 in more of the cavity's section in cast iron (7.2 g/cm^3): the union of the two circles
+  // (radius 0.17, 0.14 apart) and the box is the 0.14 x 0.34 band plus one circle, 0.1384 in^2:
+  // 0.653 g.
+  const double section = 0.14 * 0.34 + kPi * 0.17 * 0.17;
+  EXPECT_NEAR(m1.mass_kg - m0.mass_kg, 0.04 * section * kCubicCmPerCubicInch * 7.2 / 1000, 5e-6);
+  EXPECT_GT(m1.com_P.z(), m0.com_P.z());
+  const CompileResult base = CompileFile(Src("scenarios/piston_on_pin.yaml"));
+  const CompileResult shallow = CompileFile(path);
+  EXPECT_NEAR(PredictedEnd(shallow, "GRASP/PISTON/DOWN") - PredictedEnd(base, "GRASP/PISTON/DOWN"),
+              -(m1.com_P.z() - m0.com_P.z()), 1e-3);
 }
 
 TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
