@@ -76,6 +76,23 @@ std::optional<Relation> CenterRelation(const StrategyStep& step, bool hole_moves
 
 Axis AxisOfR(int k) { return k == 0 ? Axis::kX : k == 1 ? Axis::kY : Axis::kZ; }
 
+// While it lives, the contact simulation samples the nominal pose alone (no lateral, vertical,
+// angular or approach uncertainty); the sampling is restored when it goes.
+class NominalSampling {
+ public:
+  explicit NominalSampling(SimWorld* sim) : sim_(sim), saved_(sim->sampling) {
+    sim_->sampling.lateral = sim_->sampling.vertical = sim_->sampling.angle = 0.0;
+    sim_->sampling.approach = 0.0;
+  }
+  ~NominalSampling() { sim_->sampling = saved_; }
+  NominalSampling(const NominalSampling&) = delete;
+  NominalSampling& operator=(const NominalSampling&) = delete;
+
+ private:
+  SimWorld* sim_;
+  RelativeUncertainty saved_;
+};
+
 class Planner {
  public:
   Planner(const Scenario& scenario, const StrategyLibrary& library, const AssemblyStep& step,
@@ -243,9 +260,7 @@ class Planner {
   // From the nominal pose shifted by `d` along R's axis k: land along x, back off as PlanEdge does,
   // and scan both ways along `edge_axis`: does each scan meet the fixed part's side?
   bool EdgesMeet(int k, double d, int edge_axis) {
-    const RelativeUncertainty saved = sim_.sampling;
-    sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
-    sim_.sampling.approach = 0.0;
+    const NominalSampling nominal(&sim_);
     MovingPose p = Translated(sim_, pose_, k, d);
     const double search_x = std::abs(CenterR().x()) + Moving().length;
     bool ok = true;
@@ -264,7 +279,6 @@ class Planner {
         if (MarkDesired(&scan).IsEmpty()) ok = false;
       }
     }
-    sim_.sampling = saved;
     return ok;
   }
 
@@ -459,13 +473,10 @@ class Planner {
   // Where a motion along R's axis k first meets the fixed part from the nominal pose alone (the
   // uncertainty range shrunk to nothing).
   double NominalContact(int k, double sign, double search) {
-    const RelativeUncertainty saved = sim_.sampling;
-    sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
-    sim_.sampling.approach = 0.0;
+    const NominalSampling nominal(&sim_);
     const double start = pos_[k];
     std::vector<PredictedContact> all =
         TranslationHistory(sim_, pose_, k, sign * search, start, &out_->stats);
-    sim_.sampling = saved;
     const Interval hull = MarkDesired(&all);
     if (hull.IsEmpty()) return start + sign * search;
     return sign > 0 ? hull.lo : hull.hi;
@@ -561,9 +572,7 @@ class Planner {
     if (MouthBulge() > 0) {
       // On a curved mouth the depth the landing stops at depends on where on the bulge it lands:
       // from the poses at the corners of the lateral and vertical range it ranges over this.
-      const RelativeUncertainty saved = sim_.sampling;
-      sim_.sampling.lateral = sim_.sampling.vertical = sim_.sampling.angle = 0.0;
-      sim_.sampling.approach = 0.0;
+      const NominalSampling nominal(&sim_);
       for (double dy : {-Lateral(), Lateral()}) {
         for (double dz : {-setup_.uncertainty.vertical, setup_.uncertainty.vertical}) {
           MovingPose p = Translated(sim_, Translated(sim_, pose_, 1, dy), 2, dz);
@@ -574,7 +583,6 @@ class Planner {
           if (!hit.IsEmpty()) landed_range_ = landed_range_.Hull(Interval(hit.lo, hit.lo));
         }
       }
-      sim_.sampling = saved;
     }
     // The landing measured where the face is along x, to the x axis's resolution (V.2.1: a
     // contact reduces the uncertainty along its normal); across it nothing changed.

@@ -152,8 +152,7 @@ PlacementUncertainty GraspUncertainty(const Placement& pl, const RobotModel& rob
 // Where PLACE-IN-VISE puts a part: its longest cylinder's axis along V's x, clamped over the
 // jaws' depth, its center on the jaws' mid-height, the rest sticking out along +x. `flip` turns
 // it end for end.
-std::optional<RigidTransform> VisePose(const PlanState& s, int part, bool flip, double yaw_now,
-                                       std::string* why) {
+std::optional<RigidTransform> VisePose(const PlanState& s, int part, bool flip, std::string* why) {
   const Part& p = s.scene.part(part);
   const Vise& v = *s.scene.vise;
   int best = -1;
@@ -173,7 +172,6 @@ std::optional<RigidTransform> VisePose(const PlanState& s, int part, bool flip, 
   const Eigen::Vector3d x_V = X_TV.rotation().col(0);
   double turn = Wrap(std::atan2(x_V.y(), x_V.x()) - std::atan2(axis_W.y(), axis_W.x()));
   if (flip) turn = Wrap(turn + kPi);
-  (void)yaw_now;
   const Eigen::Matrix3d R = RotationZ(turn) * X_WP.rotation();
   // The cylinder's +z end now points along +x_V (or -x_V): its center at V x = L/2 - depth.
   const double L = c.primitive.length;
@@ -275,7 +273,6 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
   const RigidTransform X0 = state->X_WH();
   const Eigen::Vector3d p0 = X0.translation();
   const Eigen::Vector3d p1 = X_WH_goal.translation();
-  const double a0 = state->scene.hand.angle;
   const double a1 = Yaw(X_WH_goal.rotation());
   // How far the load hangs below the finger tips.
   double below = 0.0;
@@ -324,7 +321,6 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
   go(Axis::kZ, p1.z(), "DESCEND",
      fmt::format("descend to z = {}: the swept volume of the hand and its load meets nothing",
                  Num(p1.z())));
-  (void)a0;
   state->SetHand(X_WH_goal, state->scene.hand.opening);
   return out;
 }
@@ -353,7 +349,7 @@ StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const Assembl
     // The destination world: the vise as it will be (open), the part moved there.
     for (bool flip : {false, true}) {
       std::string why;
-      const std::optional<RigidTransform> X_WP_dest = VisePose(*state, part, flip, 0.0, &why);
+      const std::optional<RigidTransform> X_WP_dest = VisePose(*state, part, flip, &why);
       if (!X_WP_dest) break;
       const std::vector<pickplace::PrunedGset> at_start = pickplace::GraspSets(w, X_WP);
       const std::vector<pickplace::PrunedGset> at_dest = pickplace::GraspSets(w, *X_WP_dest);
@@ -488,7 +484,7 @@ StepPlan PlanPlaceInViseStep(PlanState* state, const Scenario& scenario, const A
   std::string why;
   for (bool flip : {false, true}) {
     std::string w;
-    const std::optional<RigidTransform> d = VisePose(*state, part, flip, 0.0, &w);
+    const std::optional<RigidTransform> d = VisePose(*state, part, flip, &w);
     if (!d) break;
     const RigidTransform X_WH_d = *d * state->held.X_HP.inverse();
     spatial::IntersectOptions io;
