@@ -74,9 +74,11 @@ parts:
                             #     the rod's small end (radius 0.134) clears the crown by 0.066 in
       # The cavity of Fig 2.1: an elongated (roughly elliptical) section made of a cuboid and two
       # cylindrical holes. It is narrow along the pin (x), leaving the pin bosses, and long across
-      # it (y). [C] x: half-width 0.17 leaves 0.1245 in bosses and room beside the pin tip for the
-      # rod's small end (0.16 long, its bar 0.2 wide) after the pin's partial insertion of 0.25 in;
-      # y: half-length 0.24 leaves 0.0545 in walls; depth 0.45 leaves a 0.10 in crown.
+      # it (y). [C] x: half-width 0.17 leaves 0.1245 in bosses; y: half-length 0.24 leaves 0.0545 in
+      # walls; depth 0.45 leaves a 0.10 in crown. Known shortfall (issue #7): after the pin's
+      # partial insertion of 0.25 in it stands only 0.1255 in into the cavity, short of the rod's
+      # small end (0.16 long, its bar 0.2 wide), so the plan's second INSERT cannot fit; a wider
+      # cavity (thinner bosses) is the likely fix.
       - name: CAVITY-BOX
         type: cuboid-hole
         size: [0.34, 0.14, 0.45]
