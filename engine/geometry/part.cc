@@ -193,7 +193,7 @@ MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_
   const int nx = std::max(2, static_cast<int>(std::ceil(2.0 * e.x() / cell)));
   const int ny = std::max(2, static_cast<int>(std::ceil(2.0 * e.y() / cell)));
   const double dA = (2.0 * e.x() / nx) * (2.0 * e.y() / ny);
-  double w_sum = 0.0;                                // sum of w dz (times dA below)
+  double w_sum = 0.0;                                // sum of w dz (times dA, the cell's area)
   Eigen::Vector3d first = Eigen::Vector3d::Zero();   // of w x dz, x in the hole's frame
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // of w x x^T dz
   std::vector<std::pair<double, double>> in(others.size());
@@ -232,12 +232,11 @@ MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_
       }
     }
   }
-  const double dV_in3 = dA;
   if (w_sum == 0.0) return none;
   // The cloud's mass properties in the hole's frame, then placed in P.
   const double kg_per_in3 = kCubicCmPerCubicInch * density_g_cm3 / 1000.0;
   MassProperties m;
-  m.mass_kg = w_sum * dV_in3 * kg_per_in3;
+  m.mass_kg = w_sum * dA * kg_per_in3;
   m.com_P = first / w_sum;
   const Eigen::Matrix3d cov = second / w_sum - m.com_P * m.com_P.transpose();
   m.inertia_com_P = m.mass_kg * (cov.trace() * Eigen::Matrix3d::Identity() - cov);
