@@ -77,8 +77,14 @@ parts:
       # it (y). [C] x: half-width 0.17 leaves 0.1245 in bosses; y: half-length 0.24 leaves 0.0545 in
       # walls; depth 0.45 leaves a 0.10 in crown. Known shortfall (issue #7): after the pin's
       # partial insertion of 0.25 in it stands only 0.1255 in into the cavity, short of the rod's
-      # small end (0.16 long, its bar 0.2 wide), so the plan's second INSERT cannot fit; a wider
-      # cavity (thinner bosses) is the likely fix.
+      # small end (0.16 long, its bar 0.2 wide), so the plan's second INSERT cannot fit. Widening
+      # it is not enough on its own (measured 2026-12-19 with branch wip-along-uncertainty,
+      # issue #7 notes): with 0.05 in bosses (half-width 0.2445, 64-gon cylinders) the rod's
+      # INSERT compiles, but the piston-on-pin runs failed on seeds 1..8 (MATE's sideways contact
+      # stopped off the pin's axis, then the push turned the piston in the hand); with 0.07 in
+      # bosses and a 0.27 in partial insertion the plan compiles up to the rod's UNGRASP (then
+      # the piston's GRASP finds the rod in the wrist's way), but seeds 3 and 4 of the first half
+      # fail and the rod lowered into the cavity meets its walls in the simulator.
       - name: CAVITY-BOX
         type: cuboid-hole
         size: [0.34, 0.14, 0.45]
