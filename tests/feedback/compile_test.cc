@@ -2,6 +2,7 @@
 // generated DROP-INTO, the numbers following the geometry, infeasible prerequisites, the golden
 // program and predictions, and the error policy.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -51,6 +52,7 @@ std::string VariantScenario(const std::string& name,
   }
   fs::copy_file(Src("robots/little_robot.yaml"), dir / "robots/little_robot.yaml");
   fs::copy_file(Src("scenarios/" + scenario_file), dir / "scenarios" / scenario_file);
+  fs::copy(Src("scenarios/strategies"), dir / "scenarios/strategies");
   std::string parts = ReadFile((dir / "scenes/enya15_parts.yaml").string());
   for (const auto& [from, to] : edits) {
     const std::size_t at = parts.find(from);
@@ -61,9 +63,10 @@ std::string VariantScenario(const std::string& name,
   return (dir / "scenarios" / scenario_file).string();
 }
 
-CompileResult CompileFile(const std::string& scenario_path, const ErrorPolicy& policy = {}) {
+CompileResult CompileFile(const std::string& scenario_path, const ErrorPolicy& policy = {},
+                          const std::string& strategies = Src("scenarios/strategies")) {
   const Scenario scenario = LoadScenario(scenario_path);
-  const StrategyLibrary lib = StrategyLibrary::LoadDirectory(Src("scenarios/strategies"));
+  const StrategyLibrary lib = StrategyLibrary::LoadDirectory(strategies);
   return Compile(scenario, lib, policy, "scenarios/rod_on_pin.yaml");
 }
 
@@ -134,6 +137,70 @@ TEST(FeedbackCompileTest, ShiftIsTheMidpointOfTheLegalRange) {
   const double t = 0.1, r_pin = 0.0805, r_hole = 0.081, h = 0.08, E = 0.01;
   const double lo = -(r_pin + r_hole * std::cos(t)) - h * std::sin(t) + E, hi = -E;
   EXPECT_NEAR(MotionEnding(r, "DROP-INTO/SHIFT").amount, 0.5 * (lo + hi), 1e-6);
+}
+
+// A scene variant whose DROP-INTO tilts by `tilt` rad instead of 0.1 (the strategy file edited in
+// the variant's tree, as a user would): returns the scenario's path.
+std::string TiltVariant(const std::string& name, const std::string& tilt) {
+  const std::string path = VariantScenario(name, {});
+  const fs::path lisp = fs::path(path).parent_path() / "strategies/peg_in_hole.lisp";
+  std::string text = ReadFile(lisp.string());
+  for (std::size_t at; (at = text.find("(RADIAN 0.1)")) != std::string::npos;)
+    text.replace(at, 12, "(RADIAN " + tilt + ")");
+  WriteFile(lisp.string(), text);
+  return path;
+}
+
+TEST(FeedbackCompileTest, AShallowTiltMovesTheShiftOffTheMidpoint) {
+  // Tilted 0.05 rad, the legal range is as V.4 gives it (ShiftIsTheMidpointOfTheLegalRange), but
+  // from its midpoint the peg's tip lands beyond the tilted rim and the edge scans after the
+  // landing would meet nothing (V.3.1's backward relaxation, found by sampling): the shift is
+  // the midpoint of the legal shifts from which both scans meet the peg, nearer the axis.
+  const std::string path = TiltVariant("tilt_005", "0.05");
+  const CompileResult r =
+      CompileFile(path, {}, (fs::path(path).parent_path() / "strategies").string());
+  const double t = 0.05, r_pin = 0.0805, r_hole = 0.081, h = 0.08, E = 0.01;
+  const double lo = -(r_pin + r_hole * std::cos(t)) - h * std::sin(t) + E, hi = -E;
+  const double d = MotionEnding(r, "DROP-INTO/SHIFT").amount;
+  EXPECT_GT(d, 0.5 * (lo + hi) + 0.01) << "not moved off the midpoint " << 0.5 * (lo + hi);
+  EXPECT_LT(d, hi);
+  bool said = false;
+  for (const std::string& line : r.explain)
+    said =
+        said || line.find(fmt::format("from the midpoint {:.4f} the edge scans would meet nothing",
+                                      0.5 * (lo + hi))) != std::string::npos;
+  EXPECT_TRUE(said);
+  // The shift chosen works: without noise the program puts the rod on the pin.
+  const fs::path prog = fs::path(path).parent_path() / "tilt.llama";
+  WriteFile(prog.string(), r.program);
+  const testing::CliResult run =
+      testing::RunLama({"exec", prog.string(), "--scenario", path, "--no-noise", "--json"});
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_TRUE(nlohmann::json::parse(run.out).at("goal_met").get<bool>()) << run.out;
+  // ... and the midpoint would not: shifted there, the first edge scan meets nothing.
+  std::string mid = r.program;
+  const std::string shift = fmt::format("(CHANGE Y BY {:.4f} ", d);
+  ASSERT_NE(mid.find(shift), std::string::npos) << shift;
+  mid.replace(mid.find(shift), shift.size(), fmt::format("(CHANGE Y BY {:.4f} ", 0.5 * (lo + hi)));
+  WriteFile(prog.string(), mid);
+  const testing::CliResult run_mid =
+      testing::RunLama({"exec", prog.string(), "--scenario", path, "--no-noise"});
+  EXPECT_EQ(run_mid.exit_code, 1) << run_mid.out << run_mid.err;
+  EXPECT_NE(run_mid.err.find("MATE/EDGE+: no contact"), std::string::npos) << run_mid.err;
+}
+
+TEST(FeedbackCompileTest, ATiltTooShallowForTheRimIsRefused) {
+  // Tilted 0.03 rad, from no legal shift does the tip land inside the rim: `lama compile` exits
+  // 3 naming the strategy step.
+  const std::string path = TiltVariant("tilt_003", "0.03");
+  const testing::CliResult c = testing::RunLama(
+      {"compile", path, "-o", (fs::path(path).parent_path() / "p.llama").string()});
+  EXPECT_EQ(c.exit_code, 3) << c.out << c.err;
+  EXPECT_NE(c.err.find("peg_in_hole.lisp:28:3: INSERT/DO/PEG-IN-HOLE/DROP/DROP-INTO/SHIFT: from no "
+                       "legal displacement"),
+            std::string::npos)
+      << c.err;
+  EXPECT_FALSE(fs::exists(fs::path(path).parent_path() / "p.llama"));
 }
 
 TEST(FeedbackCompileTest, DistancesFollowTheGeometry) {
