@@ -610,35 +610,71 @@ void SimulatedLittleRobot::Step(Motion* motion) {
   true_forces_ = WristForce();
   reading_ = noise_->Sample(true_forces_);
 
-  // Fingers (or jaws) closing stop when both touch the same part: the grip force is reached.
+  // Fingers (or jaws) closing stop when both press on the same part. A part that touches both
+  // only at points (a pin yawed between flat pads) is turned by them as they close on: the grip
+  // is taken once both sides press into it (it can no longer turn out of their way), or after
+  // kSeatTravelIn more closing.
+  constexpr double kSeatDepthIn = 2e-4;
+  constexpr double kSeatTravelIn = 0.005;
+  struct Touch {
+    int part = -1;
+    bool seated = false;
+    double depth = 0.0;  // in: how far the two sides have pressed into it, together
+  };
   auto closed_on = [&](BodyId holder, int box_a, int box_b) {
-    std::map<BodyId, int> touched;  // bit 1: box a, bit 2: box b
+    std::map<BodyId, std::pair<double, double>> deepest;  // per body: box a's, box b's distance
     for (const Contact& c : world_->contacts()) {
       const bool a_is = c.a.body == holder;
       if (!a_is && c.b.body != holder) continue;
       const SurfaceId& mine = a_is ? c.a : c.b;
       const SurfaceId& other = a_is ? c.b : c.a;
       if (world_->part_of(other.body) < 0 || c.distance_in > 2 * options_.world.margin_in) continue;
-      if (mine.component == box_a) touched[other.body] |= 1;
-      if (mine.component == box_b) touched[other.body] |= 2;
+      auto [it, inserted] = deepest.try_emplace(other.body, 1e9, 1e9);
+      if (mine.component == box_a) it->second.first = std::min(it->second.first, c.distance_in);
+      if (mine.component == box_b) it->second.second = std::min(it->second.second, c.distance_in);
     }
-    for (const auto& [body, bits] : touched) {
-      if (bits == 3) return world_->part_of(body);
+    Touch t;
+    for (const auto& [body, d] : deepest) {
+      if (d.first > 1e8 || d.second > 1e8) continue;
+      t.part = world_->part_of(body);
+      t.seated = d.first < -kSeatDepthIn && d.second < -kSeatDepthIn;
+      t.depth = std::max(0.0, -d.first) + std::max(0.0, -d.second);
+      break;
     }
-    return -1;
+    return t;
   };
   if (closing_g && held_part_ < 0) {
-    const int p = closed_on(hand_, kFingerPlusBox, kFingerMinusBox);
-    if (p >= 0) {
-      GripPart(p, g_true_);
-      if (motion != nullptr) motion->gripped = true;
+    const Touch t = closed_on(hand_, kFingerPlusBox, kFingerMinusBox);
+    if (t.part < 0) {
+      g_seat_start_ = -1;
+    } else {
+      if (g_seat_start_ < 0) g_seat_start_ = g_true_;
+      if (t.seated || g_seat_start_ - g_true_ >= kSeatTravelIn) {
+        // Held at the part's width: where the fingers are, less what they pressed into it.
+        g_true_ += t.depth;
+        world_->SetBoxPose(hand_, kFingerPlusBox, robot_.hand.X_H_finger(+1, g_true_));
+        world_->SetBoxPose(hand_, kFingerMinusBox, robot_.hand.X_H_finger(-1, g_true_));
+        GripPart(t.part, g_true_);
+        g_seat_start_ = -1;
+        if (motion != nullptr) motion->gripped = true;
+      }
     }
   }
   if (closing_vg && clamped_part_ < 0 && vise_ >= 0) {
-    const int p = closed_on(vise_, kJawPlusBox, kJawMinusBox);
-    if (p >= 0) {
-      ClampPart(p);
-      if (motion != nullptr) motion->clamped = true;
+    const Touch t = closed_on(vise_, kJawPlusBox, kJawMinusBox);
+    if (t.part < 0) {
+      vg_seat_start_ = -1;
+    } else {
+      if (vg_seat_start_ < 0) vg_seat_start_ = vg_true_;
+      if (t.seated || vg_seat_start_ - vg_true_ >= kSeatTravelIn) {
+        vg_true_ += t.depth;
+        const Vise& v = *scene_.vise;
+        world_->SetBoxPose(vise_, kJawPlusBox, v.X_V_jaw(+1, vg_true_));
+        world_->SetBoxPose(vise_, kJawMinusBox, v.X_V_jaw(-1, vg_true_));
+        ClampPart(t.part);
+        vg_seat_start_ = -1;
+        if (motion != nullptr) motion->clamped = true;
+      }
     }
   }
   if (motion != nullptr) {

@@ -196,6 +196,10 @@ class SimulatedLittleRobot : public Robot, public GroundTruth {
   int clamped_part_ = -1;
   RigidTransform X_VP_clamped_;
 
+  // The fingers' (jaws') width when both first touched the part they are closing on; < 0: not
+  // touching both.
+  double g_seat_start_ = -1.0;
+  double vg_seat_start_ = -1.0;
   std::vector<ObservedContact> last_contacts_;
   // The hand's (and held part's) contacts in the last steps of the previous motion, with the
   // time each was last seen: what a motion stopped by force at once was stopped by.

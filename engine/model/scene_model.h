@@ -9,6 +9,7 @@
 // the robot (robots/robot_model.h). Lengths in inches, angles in radians.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -91,6 +92,20 @@ struct PlacementUncertainty {
   // direction (H's x, V's y) to within `across` (in); < 0: `position_radius` there too. Set by the
   // feedback planner for the grasps and clampings it plans (the scene format has no key for it).
   double across = -1.0;
+  // Along the holder's other horizontal axis (H's y, V's x), where a clamped part keeps what the
+  // hand that placed it knew (a pin held by its two ends is centered along its axis, and stays so
+  // in the jaws); < 0: `position_radius` there too.
+  double along = -1.0;
+
+  // The bound along the horizontal unit direction d (W), for a part whose holder closes along
+  // `closing` (W) with `other` its other horizontal axis: `across`, `along`, or, off those axes,
+  // `position_radius`.
+  double Toward(const Eigen::Vector3d& closing, const Eigen::Vector3d& other,
+                const Eigen::Vector3d& d) const {
+    if (across >= 0 && std::abs(closing.dot(d)) > 0.9) return across;
+    if (along >= 0 && std::abs(other.dot(d)) > 0.9) return along;
+    return position_radius;
+  }
 };
 
 struct Placement {

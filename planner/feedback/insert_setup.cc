@@ -113,16 +113,17 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   const PlacementUncertainty& u_peg = peg_pl->uncertainty;
   const PlacementUncertainty& u_hole = hole_pl->uncertainty;
   const double axis_xy = std::max(robot.axis(Axis::kX).accuracy, robot.axis(Axis::kY).accuracy);
-  // A held or clamped part is centered along its holder's closing direction (`across`): there its
-  // uncertainty is that, elsewhere in the plane `position_radius`.
+  // A held or clamped part is centered along its holder's closing direction (`across`); along its
+  // other axis a clamped part keeps what the hand that placed it knew (`along`); elsewhere in the
+  // plane its uncertainty is `position_radius`.
   auto toward = [&](const Placement& pl, const Eigen::Vector3d& d_W) {
-    if (pl.uncertainty.across < 0 || pl.frame == PlacementFrame::kTable)
-      return pl.uncertainty.position_radius;
-    const Eigen::Vector3d closing = pl.frame == PlacementFrame::kHand
-                                        ? poses.X_WH.rotation().col(0)
-                                        : scene.vise->X_TV(poses.vise_angle).rotation().col(1);
-    return std::abs(closing.dot(d_W)) > 0.9 ? pl.uncertainty.across
-                                            : pl.uncertainty.position_radius;
+    if (pl.frame == PlacementFrame::kTable) return pl.uncertainty.position_radius;
+    const Eigen::Matrix3d R = pl.frame == PlacementFrame::kHand
+                                  ? poses.X_WH.rotation()
+                                  : scene.vise->X_TV(poses.vise_angle).rotation();
+    const Eigen::Vector3d closing = pl.frame == PlacementFrame::kHand ? R.col(0) : R.col(1);
+    const Eigen::Vector3d other = pl.frame == PlacementFrame::kHand ? R.col(1) : R.col(0);
+    return pl.uncertainty.Toward(closing, other, d_W);
   };
   const Eigen::Vector3d x_R = s.X_WR.rotation().col(0), y_R = s.X_WR.rotation().col(1);
   RelativeUncertainty& u = s.uncertainty;
@@ -137,12 +138,13 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   }
   u.vertical = u_peg.z + u_hole.z + robot.axis(Axis::kZ).accuracy;
   u.angle = u_peg.angle + u_hole.angle + robot.axis(Axis::kRZ).accuracy;
-  const std::string along_note = u.approach >= 0
-                                     ? fmt::format(
-                                           " across the fit ({:.4g} along it, where neither holder "
-                                           "centers the parts)",
-                                           u.approach)
-                                     : "";
+  const std::string along_note =
+      u.approach >= 0 ? fmt::format(
+                            " across the fit ({:.4g} along it = {} {:.4g} + {} {:.4g} + axis "
+                            "accuracy {:.4g})",
+                            u.approach, s.peg.part_name, toward(*peg_pl, x_R), s.hole.part_name,
+                            toward(*hole_pl, x_R), axis_xy)
+                      : "";
   u.explanation = fmt::format(
       "lateral {:.4g} in{} = {} placement {:.4g} + {} placement {:.4g} + axis accuracy {:.4g}; "
       "vertical {:.4g} in = {:.4g} + {:.4g} + z accuracy {:.4g}; angle {:.4g} deg = {:.4g} + "

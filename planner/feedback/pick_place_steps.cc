@@ -548,6 +548,14 @@ StepPlan PlanPlaceInViseStep(PlanState* state, const Scenario& scenario, const A
   pl->X_FP = v.X_TV(v.angle).inverse() * *X_WP_dest;
   pl->uncertainty = state->held.uncertainty;
   pl->uncertainty.across = robot.axis(Axis::kVG).accuracy;  // the jaws center it between them
+  // Along the jaws (V's x) it is where the hand put it: what the grasp knew in that direction and
+  // the hand's accuracy when it put it there.
+  {
+    const Eigen::Matrix3d R_H = X_WH_dest.rotation();
+    const Eigen::Vector3d x_V = v.X_TV(v.angle).rotation().col(0);
+    pl->uncertainty.along = state->held.uncertainty.Toward(R_H.col(0), R_H.col(1), x_V) +
+                            std::max(robot.axis(Axis::kX).accuracy, robot.axis(Axis::kY).accuracy);
+  }
   state->clamped = part;
   out.info = {
       {"vise_pose",

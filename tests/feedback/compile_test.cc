@@ -431,7 +431,7 @@ TEST(FeedbackPickPlaceTest, ThePistonPlansFirstHalfCompilesStepByStep) {
   // lateral uncertainty 0.009 in from the end nearest the axis - not the legal range's midpoint
   // -0.0952, from which the slide climbs the bulge.
   EXPECT_NE(r.program.find("(CHANGE Y BY -0.0611 WHILE"), std::string::npos) << r.program;
-  EXPECT_NE(r.program.find("lateral 0.009 in across the fit (0.055 along it"), std::string::npos);
+  EXPECT_NE(r.program.find("lateral 0.009 in across the fit (0.037 along it"), std::string::npos);
   // The pin is clamped with the yaw it had on the table (2 deg; the fingers on its ends do not
   // square it): its tip, 0.275 in from its center, may sit 0.0098 in off. The probes after the
   // push allow for it: clearance 0.0005 + y accuracy 0.005 + 2 x 0.001 + 0.0098.
@@ -497,6 +497,52 @@ TEST(FeedbackPickPlaceTest, TheGraspFollowsTheCavity) {
   const CompileResult shallow = CompileFile(path);
   EXPECT_NEAR(PredictedEnd(shallow, "GRASP/PISTON/DOWN") - PredictedEnd(base, "GRASP/PISTON/DOWN"),
               -(m1.com_P.z() - m0.com_P.z()), 1e-3);
+}
+
+// The pin is picked up by its two end faces (LGSET[2]): the fingers center it along its axis to
+// the g axis's accuracy, and clamped in the vise with that axis along the jaws it stays known
+// there to that and the hand's accuracy when it put it down (PlacementUncertainty::along). The
+// rod, held by its shaft-end's end faces, is centered along the fit by the fingers too. So its
+// insertion starts 2 x (pin + rod + axis accuracy) + 0.01 out from the pin's tip, numbers that
+// follow the robot's g accuracy. (The plan's second INSERT does not fit in the shipped cavity
+// yet: the compile stops there, and its message shows the numbers.)
+TEST(FeedbackPickPlaceTest, TheClampedPinIsKnownAlongItsAxisByTheGraspOnItsEnds) {
+  auto approach_error = [](const std::string& path) {
+    try {
+      CompileFile(path);
+    } catch (const InfeasibleError& e) {
+      return std::string(e.what());
+    }
+    return std::string("compiled");
+  };
+  for (const double g_acc : {0.002, 0.004}) {
+    const std::string path = VariantScenario(
+        "along_g" + std::to_string(static_cast<int>(g_acc * 1000)), {}, "piston_assembly.yaml");
+    const fs::path robot = fs::path(path).parent_path().parent_path() / "robots/little_robot.yaml";
+    std::string text = ReadFile(robot.string());
+    const std::string from = "accuracy: 0.002, resolution: 0.001} # [C]\n  vry";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(),
+                 fmt::format("accuracy: {}, resolution: 0.001}} # [C]\n  vry", g_acc));
+    WriteFile(robot.string(), text);
+    const Scenario scenario = LoadScenario(path);
+    const double xy = scenario.robot.axis(Axis::kX).accuracy;
+    const double rod_placement = 0.01 + xy;  // the rod's table placement + the grasp's x accuracy
+    const double pin = g_acc + xy, rod = g_acc, along = pin + rod + xy;
+    const std::string e = approach_error(path);
+    EXPECT_NE(e.find("INSERT/APPROACH"), std::string::npos) << e;
+    EXPECT_NE(e.find(fmt::format("mouth {:.4g} in out from the free end", 2 * along + 0.01)),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find(fmt::format("({:.4g} along it = PISTON-PIN {:.4g} + PISTON-ROD {:.4g} + axis "
+                                 "accuracy {:.4g})",
+                                 along, pin, rod, xy)),
+              std::string::npos)
+        << e;
+    // Across the fit the rod's placement in the hand is what is not centered.
+    EXPECT_NE(e.find(fmt::format("PISTON-ROD placement {:.4g}", rod_placement)), std::string::npos)
+        << e;
+  }
 }
 
 TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {

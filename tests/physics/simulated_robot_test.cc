@@ -218,6 +218,46 @@ TEST(SimulatedRobotTest, GraspsThePinFromTheTableAndLetsItGo) {
   EXPECT_NEAR(r->PartPoses()[static_cast<std::size_t>(pin)].translation().z(), 0.0805, 0.002);
 }
 
+// A pin yawed 0.0285 rad on the table (seed 2's draw in scenarios/piston_on_pin.yaml), grasped end
+// to end: the fingers touch its end faces' rims first and go on closing until both press into it;
+// g reads the width the pin then spans between the pads, L cos(yaw) + d sin(yaw), 0.0043 in more
+// than its length.
+TEST(SimulatedRobotTest, FingersClosingOnAYawedPinReadTheWidthItSpans) {
+  Scenario s = PistonStart();
+  const int pin = s.scene.FindPart("PISTON-PIN");
+  const double yaw0 = 0.0285;
+  for (Placement& pl : s.scene.placements) {
+    if (pl.part == pin)
+      pl.X_FP = RigidTransform(RotationZ(yaw0) * pl.X_FP.rotation(), pl.X_FP.translation());
+  }
+  auto r = MakeSimulatedLittleRobot(s, NoNoise());
+  const RigidTransform X0 = r->PartPoses()[static_cast<std::size_t>(pin)];
+  auto yaw_of = [&](const RigidTransform& X) {
+    const Eigen::Vector3d a = X.rotation().col(2);  // the pin's axis
+    return std::atan2(a.y(), a.x());
+  };
+  EXPECT_NEAR(yaw_of(X0), yaw0, 1e-9);
+  // Over the pin, fingers along T's x (onto its ends), open; tips at the axis' height.
+  MotionRequest over;
+  over.goals = {{Axis::kX, X0.translation().x()},
+                {Axis::kY, X0.translation().y()},
+                {Axis::kRZ, 0.0},
+                {Axis::kG, 0.65}};
+  EXPECT_EQ(r->Move(over).termination, Termination::kPosition);
+  EXPECT_EQ(r->Move(To(Axis::kZ, 0.0805)).termination, Termination::kPosition);
+  const MotionResult close = r->Move(To(Axis::kG, 0.5));
+  EXPECT_EQ(close.termination, Termination::kForce);
+  ASSERT_EQ(r->Grip().part, pin);
+  const double yaw1 = yaw_of(r->PartPoses()[static_cast<std::size_t>(pin)]);
+  // Touched at diagonal points of its rims, it is not turned away from square (it may turn some
+  // way towards it: 0.0285 -> 0.0280 rad here, without noise).
+  EXPECT_LE(std::abs(yaw1), yaw0 + 1e-4) << yaw1;
+  // The width between the pads of a cylinder L long, d across, turned by yaw1 from them.
+  const double L = 0.55, d = 0.161;
+  const double width = L * std::cos(yaw1) + d * std::abs(std::sin(yaw1));
+  EXPECT_NEAR(close.end[I(Axis::kG)], width, 0.0015) << yaw1;
+}
+
 // A pin lying on the table at a sampled pose (yawed off the table's axes within its 2 deg) stays
 // where it was put: without the rolling resistance against fixed bodies (collision_hooks.cc) it
 // rolled away, accelerating, for 19 of 20 seeds.
