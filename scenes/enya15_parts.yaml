@@ -78,7 +78,7 @@ parts:
       # walls; depth 0.45 leaves a 0.10 in crown. Known shortfall (issue #7): after the pin's
       # partial insertion of 0.25 in it stands only 0.1255 in into the cavity, short of the rod's
       # small end (0.16 long, its bar 0.2 wide), so the plan's second INSERT cannot fit. Widening
-      # it is not enough on its own (measured 2026-12-19 with branch wip-along-uncertainty,
+      # it is not enough on its own (measured 2026-12-19, the grip then taken at first touch,
       # issue #7 notes): with 0.05 in bosses (half-width 0.2445, 64-gon cylinders) the rod's
       # INSERT compiles, but the piston-on-pin runs failed on seeds 1..8 (MATE's sideways contact
       # stopped off the pin's axis, then the push turned the piston in the hand); with 0.07 in
