@@ -611,9 +611,9 @@ void SimulatedLittleRobot::Step(Motion* motion) {
   reading_ = noise_->Sample(true_forces_);
 
   // Fingers (or jaws) closing stop when both press on the same part. A part that touches both
-  // only at points (a pin yawed between flat pads) is turned by them as they close on: the grip
-  // is taken once both sides press into it (it can no longer turn out of their way), or after
-  // kSeatTravelIn more closing.
+  // only at points (a pin yawed between flat pads) is pushed by them as they close on: the grip
+  // is taken once both sides press into it (it no longer gives way), or after kSeatTravelIn more
+  // closing (docs/physics.md, Grasping).
   constexpr double kSeatDepthIn = 2e-4;
   constexpr double kSeatTravelIn = 0.005;
   struct Touch {
@@ -643,6 +643,9 @@ void SimulatedLittleRobot::Step(Motion* motion) {
     }
     return t;
   };
+  // A close that ended before the part gave no more way starts afresh next time.
+  if (!closing_g) g_seat_start_ = -1;
+  if (!closing_vg) vg_seat_start_ = -1;
   if (closing_g && held_part_ < 0) {
     const Touch t = closed_on(hand_, kFingerPlusBox, kFingerMinusBox);
     if (t.part < 0) {
@@ -650,7 +653,7 @@ void SimulatedLittleRobot::Step(Motion* motion) {
     } else {
       if (g_seat_start_ < 0) g_seat_start_ = g_true_;
       if (t.seated || g_seat_start_ - g_true_ >= kSeatTravelIn) {
-        // Held at the part's width: where the fingers are, less what they pressed into it.
+        // Held at the part's width: the fingers' gap plus what they pressed into it.
         g_true_ += t.depth;
         world_->SetBoxPose(hand_, kFingerPlusBox, robot_.hand.X_H_finger(+1, g_true_));
         world_->SetBoxPose(hand_, kFingerMinusBox, robot_.hand.X_H_finger(-1, g_true_));
