@@ -646,38 +646,36 @@ void SimulatedLittleRobot::Step(Motion* motion) {
   // A close that ended before the part gave no more way starts afresh next time.
   if (!closing_g) g_seat_start_ = -1;
   if (!closing_vg) vg_seat_start_ = -1;
+  // Whether to take hold now; if so, `width` becomes the part's: the gap plus what the two sides
+  // pressed into it.
+  auto take_hold = [&](const Touch& t, double* seat_start, double* width) {
+    if (t.part < 0) {
+      *seat_start = -1;
+      return false;
+    }
+    if (*seat_start < 0) *seat_start = *width;
+    if (!t.seated && *seat_start - *width < kSeatTravelIn) return false;
+    *width += t.depth;
+    *seat_start = -1;
+    return true;
+  };
   if (closing_g && held_part_ < 0) {
     const Touch t = closed_on(hand_, kFingerPlusBox, kFingerMinusBox);
-    if (t.part < 0) {
-      g_seat_start_ = -1;
-    } else {
-      if (g_seat_start_ < 0) g_seat_start_ = g_true_;
-      if (t.seated || g_seat_start_ - g_true_ >= kSeatTravelIn) {
-        // Held at the part's width: the fingers' gap plus what they pressed into it.
-        g_true_ += t.depth;
-        world_->SetBoxPose(hand_, kFingerPlusBox, robot_.hand.X_H_finger(+1, g_true_));
-        world_->SetBoxPose(hand_, kFingerMinusBox, robot_.hand.X_H_finger(-1, g_true_));
-        GripPart(t.part, g_true_);
-        g_seat_start_ = -1;
-        if (motion != nullptr) motion->gripped = true;
-      }
+    if (take_hold(t, &g_seat_start_, &g_true_)) {
+      world_->SetBoxPose(hand_, kFingerPlusBox, robot_.hand.X_H_finger(+1, g_true_));
+      world_->SetBoxPose(hand_, kFingerMinusBox, robot_.hand.X_H_finger(-1, g_true_));
+      GripPart(t.part, g_true_);
+      if (motion != nullptr) motion->gripped = true;
     }
   }
   if (closing_vg && clamped_part_ < 0 && vise_ >= 0) {
     const Touch t = closed_on(vise_, kJawPlusBox, kJawMinusBox);
-    if (t.part < 0) {
-      vg_seat_start_ = -1;
-    } else {
-      if (vg_seat_start_ < 0) vg_seat_start_ = vg_true_;
-      if (t.seated || vg_seat_start_ - vg_true_ >= kSeatTravelIn) {
-        vg_true_ += t.depth;
-        const Vise& v = *scene_.vise;
-        world_->SetBoxPose(vise_, kJawPlusBox, v.X_V_jaw(+1, vg_true_));
-        world_->SetBoxPose(vise_, kJawMinusBox, v.X_V_jaw(-1, vg_true_));
-        ClampPart(t.part);
-        vg_seat_start_ = -1;
-        if (motion != nullptr) motion->clamped = true;
-      }
+    if (take_hold(t, &vg_seat_start_, &vg_true_)) {
+      const Vise& v = *scene_.vise;
+      world_->SetBoxPose(vise_, kJawPlusBox, v.X_V_jaw(+1, vg_true_));
+      world_->SetBoxPose(vise_, kJawMinusBox, v.X_V_jaw(-1, vg_true_));
+      ClampPart(t.part);
+      if (motion != nullptr) motion->clamped = true;
     }
   }
   if (motion != nullptr) {
