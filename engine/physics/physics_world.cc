@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "engine/common/error.h"
@@ -41,6 +42,28 @@ struct Body {
   double inertia_scale = 1.0;
   bool gravity = true;
   bool may_sleep = true;
+  int grips = 0;  // grips holding it (the fingers, as a joint)
+};
+
+// Bullet scales the rotation of the split impulse (the pass that pushes penetrating bodies apart
+// without adding energy) by one global factor; this solver scales it per body, by `turn_scale`
+// (WorldSettings::split_impulse_turn_erp and held_split_impulse_turn_erp say why).
+class TurnScaledSolver : public btSequentialImpulseConstraintSolver {
+ public:
+  std::function<double(const btRigidBody&)> turn_scale;
+
+ protected:
+  btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
+                                         const btContactSolverInfo& info) override {
+    if (turn_scale) {
+      for (int i = 0; i < m_tmpSolverBodyPool.size(); ++i) {
+        btSolverBody& sb = m_tmpSolverBodyPool[i];
+        if (sb.m_originalBody != nullptr) sb.m_turnVelocity *= turn_scale(*sb.m_originalBody);
+      }
+    }
+    return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies,
+                                                                              info);
+  }
 };
 
 struct Joint {
@@ -96,6 +119,14 @@ struct PhysicsWorld::Impl {
     si.m_splitImpulse = 1;
     si.m_splitImpulsePenetrationThreshold = 0.0;  // always correct penetration without energy
     si.m_erp2 = ws.contact_erp;
+    // The split impulse's rotation, per body (world_settings.h): Bullet's global factor stays 1.
+    si.m_splitImpulseTurnErp = 1.0;
+    solver.turn_scale = [this](const btRigidBody& rb) {
+      const int id = rb.getUserIndex();
+      const bool held = id >= 0 && id < static_cast<int>(bodies.size()) &&
+                        bodies[static_cast<std::size_t>(id)]->grips > 0;
+      return held ? settings.held_split_impulse_turn_erp : settings.split_impulse_turn_erp;
+    };
     si.m_solverMode = SOLVER_USE_WARMSTARTING | SOLVER_USE_2_FRICTION_DIRECTIONS;
     for (const Material& m : scene.materials) MaterialIndex(m.name);
     friction_scale = mu_scale;
@@ -332,7 +363,7 @@ struct PhysicsWorld::Impl {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher;
   btDbvtBroadphase broadphase;
-  btSequentialImpulseConstraintSolver solver;
+  TurnScaledSolver solver;
   btDiscreteDynamicsWorld world;
   btGjkEpaPenetrationDepthSolver pd_solver;
   CylinderFaceAlgorithm::CreateFunc cylinder_hull;
@@ -599,6 +630,7 @@ JointId PhysicsWorld::AddGrip(BodyId holder, BodyId held, const RigidTransform& 
   // Collisions between the two stay as they are: the caller decides (the fingers holding a part do
   // not collide with it; the wrist does).
   w.world.addConstraint(j.grip.get(), false);
+  ++b.grips;
   w.joints.push_back(std::move(j));
   return static_cast<JointId>(w.joints.size()) - 1;
 }
@@ -610,6 +642,7 @@ void PhysicsWorld::RemoveJoint(JointId joint) {
   if (!j.grip) return;
   w.world.removeConstraint(j.grip.get());
   j.grip.reset();
+  --w.body(j.held).grips;
 }
 
 GripState PhysicsWorld::Grip(JointId joint) const {

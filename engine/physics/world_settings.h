@@ -13,8 +13,13 @@ struct WorldSettings {
   // nothing the checks need (bench/physics_fit_study step; docs/physics.md).
   double time_step_s = 1.0 / 2000.0;
   // Gauss-Seidel iterations: 10 and 20 let a landed rod tilt 2e-4 and 7e-5 rad in the fingers, 30
-  // 2.3e-5, 60 6e-6 at 25% more cost; outcomes of the checks are the same from 10 to 60.
-  int solver_iterations = 30;
+  // 2.3e-5, 60 6e-6 at 25% more cost; outcomes of the checks are the same from 10 to 60. Static
+  // friction needs more: a piston hanging on a clamped pin by one boss (tilted 0.008 rad by the
+  // clearance) crept along it 0.0016 in/s at 30, 0.0006 at 60 and settled within 0.0003 in at
+  // 100, which costs 1.75x the time of 30 on the piston-on-pin run (tests/physics
+  // PhysicsWorldTest.APistonHangingOnAPinStaysPut). On a boss 0.06 in thick (tilted 0.016 rad) it
+  // still creeps 0.004 in/s at 100 and 0.002 at 200; it settles at 400.
+  int solver_iterations = 100;
   // Collision margin of every shape: 0.4% of the 0.0005 in radial clearance. Box and cylinder
   // margins lie inside their stated size; convex pieces are shrunk by it, so every shape keeps its
   // size. Margins round the edges: with 1e-5 in (2%) a peg 1.05 clearances off landed on the rim
@@ -42,6 +47,16 @@ struct WorldSettings {
   double exact_edge_tolerance_in = 2e-5;
   // Split-impulse position correction per step for penetrations (no energy is added).
   double contact_erp = 0.8;
+  // The share of the split impulse's rotation that is applied. Bullet's default 0.1 applies the
+  // whole of its translation and a tenth of its rotation: a part pressed at two points (a piston
+  // hanging on a pin by one boss) is then turned back a little about its centre of mass each step
+  // and turned forward about the contacts by the dynamics, and walks along the pin, 0.01 in/s. The
+  // whole correction leaves no such ratchet.
+  double split_impulse_turn_erp = 1.0;
+  // ... except for a part held by the fingers: the split impulse ignores the grip's joint, so the
+  // whole rotation would turn the part in the fingers each step, against the grip (with it, the
+  // collar of scenarios/collar_on_shaft.yaml snagged on the shaft's rim during MATE).
+  double held_split_impulse_turn_erp = 0.1;
   // Error reduction of joints (grips).
   double joint_erp = 0.5;
   double gravity_in_s2 = 386.0886;  // 9.80665 m/s^2

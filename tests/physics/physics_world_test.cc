@@ -117,6 +117,47 @@ TEST(PhysicsWorldTest, RingHangsOnAPinByTheClearance) {
   EXPECT_NEAR(drop2, drop, 2e-5);  // Bullet's GJK on the same pieces agrees
 }
 
+// The piston let go on the clamped pin after its partial insertion (Fig 1.8 step 6) hangs on one
+// boss, its centre of mass beyond the pin's tip: tilted by the clearance, it is pressed at two
+// points, the boss's outer mouth and its inner edge, and friction holds it there. Returns how far
+// it moves along the pin (x) and down (z) over 2 s once it has settled.
+Eigen::Vector2d PistonWalkOnThePin(const WorldSettings& settings) {
+  const SceneModel s = LoadScene(std::string(LAMA_SOURCE_DIR) + "/scenes/enya15_parts.yaml");
+  PhysicsWorld w(s, settings);
+  const int pin = s.FindPart("PISTON-PIN");
+  const Part& p = s.part(s.FindPart("PISTON"));
+  const Component& hole = p.component(p.FindComponent("PIN-HOLE"));
+  // The pin along T's x, its tip at x = 0.275, kinematic as the vise holds it.
+  const Eigen::Matrix3d along_x = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
+  w.SetKind(w.AddPart(pin, RigidTransform(along_x, Eigen::Vector3d(0, 0, 1))),
+            BodyKind::kKinematic);
+  // The piston crown down, as the plan holds it, its pin-hole 0.25 in onto the pin and resting on
+  // the pin's top.
+  const double clearance = hole.primitive.radius - s.part(pin).component(0).primitive.radius;
+  const Eigen::Matrix3d crown_down = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).matrix();
+  const Eigen::Vector3d hole_T(0.275 - 0.25 + hole.primitive.length / 2, 0, 1 - clearance);
+  const BodyId body =
+      w.AddPart(s.FindPart("PISTON"),
+                RigidTransform(crown_down, hole_T - crown_down * hole.X_PC.translation()));
+  StepFor(&w, 0.5);  // it tilts onto its two contacts
+  const Eigen::Vector3d settled = w.Pose(body).translation();
+  StepFor(&w, 2.0);
+  const Eigen::Vector3d d = w.Pose(body).translation() - settled;
+  return Eigen::Vector2d(d.x(), d.z());
+}
+
+TEST(PhysicsWorldTest, APistonHangingOnAPinStaysPut) {
+  const Eigen::Vector2d walk = PistonWalkOnThePin(WorldSettings{});
+  EXPECT_LT(std::abs(walk.x()), 2e-4);
+  EXPECT_LT(std::abs(walk.y()), 1e-4);
+  // Bullet's split-impulse default (a tenth of the rotation applied) and 30 iterations: it walks
+  // (world_settings.h).
+  WorldSettings bullet_defaults;
+  bullet_defaults.split_impulse_turn_erp = 0.1;
+  bullet_defaults.solver_iterations = 30;
+  EXPECT_GT(std::abs(PistonWalkOnThePin(bullet_defaults).x()), 0.005);
+}
+
 TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
   PhysicsWorld w(Scene(), WorldSettings{});
   // The tightest fit in the scene is the pin in the ring: 0.0005 in; corners within a tenth.
