@@ -1,16 +1,18 @@
 // Feedback planner speed (issue #7): compiling the rod-on-pin INSERT (one PEG-IN-HOLE: DROP-INTO,
 // MATE, PUSH-INTO; 9 motions, each simulated from 5-7 poses of the uncertainty range) into LLAMA,
-// and the first half of the piston plan (Fig 1.8's steps 1-6: two GRASPs with their grasp sets,
-// PLACE-IN-VISE, two UNGRASPs, the transfer and a partial INSERT; 35 motions). The issue's goal is
-// the whole piston plan under 2 s on one core; it compiles up to its second INSERT (see
-// docs/strategies.md), so the first half is what is measured.
+// the first half of the piston plan (Fig 1.8's steps 1-6: two GRASPs with their grasp sets,
+// PLACE-IN-VISE, two UNGRASPs, the transfer and a partial INSERT; 37 motions), and the whole
+// piston plan (Fig 1.8's thirteen steps, 75 motions), whose goal is under 2 s on one core.
 // Run: build/release/bench/feedback_bench
 //
 //   BM_CompileRodOnPin     strategy library + scenario loaded once; Compile() per iteration
 //   BM_LoadAndCompile      the whole `lama compile` work: loading the scenario and the library too
 //   BM_CompilePistonOnPin  scenarios/piston_on_pin.yaml, Compile() per iteration
+//   BM_CompilePistonPlan   scenarios/piston_assembly.yaml, Compile() per iteration
 
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include "engine/model/loader.h"
 #include "planner/feedback/compiler.h"
@@ -46,19 +48,27 @@ void BM_LoadAndCompile(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadAndCompile)->Unit(benchmark::kMillisecond);
 
-void BM_CompilePistonOnPin(benchmark::State& state) {
-  const Scenario scenario = LoadScenario(LAMA_SOURCE_DIR "/scenarios/piston_on_pin.yaml");
+// Compile() of the plan of `file` (relative to the source tree) per iteration.
+void CompilePlan(benchmark::State& state, const char* file) {
+  const Scenario scenario = LoadScenario(std::string(LAMA_SOURCE_DIR "/") + file);
   const StrategyLibrary library = StrategyLibrary::LoadDirectory(kLibrary);
   std::size_t motions = 0;
   for (auto _ : state) {
-    CompileResult r = Compile(scenario, library, {}, "scenarios/piston_on_pin.yaml");
+    CompileResult r = Compile(scenario, library, {}, file);
     motions = 0;
     for (const auto& op : r.predictions.at("operations")) motions += op.at("motions").size();
     benchmark::DoNotOptimize(r.program);
   }
   state.counters["motions"] = static_cast<double>(motions);
 }
+void BM_CompilePistonOnPin(benchmark::State& state) {
+  CompilePlan(state, "scenarios/piston_on_pin.yaml");
+}
 BENCHMARK(BM_CompilePistonOnPin)->Unit(benchmark::kMillisecond);
+void BM_CompilePistonPlan(benchmark::State& state) {
+  CompilePlan(state, "scenarios/piston_assembly.yaml");
+}
+BENCHMARK(BM_CompilePistonPlan)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lama::feedback

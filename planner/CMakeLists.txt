@@ -8,7 +8,8 @@ lama_library(lama_pickplace
 lama_library(lama_feedback
   SOURCES feedback/insert_setup.cc feedback/contact_sampling.cc feedback/peg_in_hole_planner.cc
           feedback/error_policy.cc feedback/pick_place_steps.cc feedback/compiler.cc
-  DEPS lama_strategy lama_pickplace lama_spatial lama_model nlohmann_json::nlohmann_json fmt::fmt)
+  DEPS lama_strategy lama_pickplace lama_spatial lama_model lama_goal nlohmann_json::nlohmann_json
+       fmt::fmt)
 # The assembly planner (issue #8): operators as data, planning as constraint satisfaction (ch. VI).
 lama_library(lama_assembly
   SOURCES assembly/operators.cc assembly/planner.cc

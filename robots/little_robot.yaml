@@ -20,7 +20,10 @@ axes:
 
 hand:                       # Fig 4.7's disembodied hand [C dimensions]
   wrist: [1.2, 0.8, 1.0]    # WX WY WZ
-  finger: [0.12, 0.3, 0.8]  # FX FY FZ: fingers below the wrist, closing along the wrist's x
+  finger: [0.12, 0.3, 0.9]  # FX FY FZ: fingers below the wrist, closing along the wrist's x
+                            # FZ: long enough to take the piston with the rod standing in it
+                            # (Fig 1.3 (c)), short enough that the wrist meets the rod's
+                            # shaft-end over the bar's lowest grasps (IV.8): docs/pickplace.md
   max_opening: 1.2
   grip_force: 15            # N
   material: finger-rubber

@@ -72,30 +72,31 @@ parts:
         link: {to: BODY, offset: [0, 0, -0.025], angles: [0, pi/2, 0]}
                             # [C] axis along the body's x (FRONT), 0.25 in from the open end, so that
                             #     the rod's small end (radius 0.134) clears the crown by 0.066 in
-      # The cavity of Fig 2.1: an elongated (roughly elliptical) section made of a cuboid and two
-      # cylindrical holes. It is narrow along the pin (x), leaving the pin bosses, and long across
-      # it (y). [C] x: half-width 0.17 leaves 0.1245 in bosses; y: half-length 0.24 leaves 0.0545 in
-      # walls; depth 0.45 leaves a 0.10 in crown. Known shortfall (issue #7): after the pin's
-      # partial insertion of 0.25 in it stands only 0.1255 in into the cavity, short of the rod's
-      # small end (0.16 long, its bar 0.2 wide), so the plan's second INSERT cannot fit. Widening
-      # it is not enough on its own (measured 2026-12-19, the grip then taken at first touch,
-      # issue #7 notes): with 0.05 in bosses (half-width 0.2445, 64-gon cylinders) the rod's
-      # INSERT compiles, but the piston-on-pin runs failed on seeds 1..8 (MATE's sideways contact
-      # stopped off the pin's axis, then the push turned the piston in the hand); with 0.07 in
-      # bosses and a 0.27 in partial insertion the plan compiles up to the rod's UNGRASP (then
-      # the piston's GRASP finds the rod in the wrist's way), but seeds 3 and 4 of the first half
-      # fail and the rod lowered into the cavity meets its walls in the simulator.
+      # The cavity of Fig 2.1: an elongated section made of a cuboid and two cylindrical holes,
+      # narrow along the pin (x), leaving the pin bosses, and long across it (y). [C] Its width
+      # along the pin follows from the thesis's numbers: after the pin's partial insertion of
+      # 0.25 in (Fig 1.8) the pin must stand into the cavity by the rod's small end (0.16 in, [T])
+      # plus its bar's overhang (0.02 each side, [T]) and a margin, and the rod must still get
+      # down beside the pin's tip, its bar 0.2 wide, 0.038 in out from it: bosses 0.06 in thick
+      # (half-width 0.2345) leave the pin 0.19 in into the cavity and 0.041 in to spare. y: the
+      # box's 0.13 half-length and the circles 0.045 off the axis give the small end (radius
+      # 0.134) room for DROP-INTO's sideways shift; the skirt is 0.015 in thick at y, 0.026 at the
+      # box's corners. Depth 0.45 leaves a 0.10 in crown. Measured with it (2026-12-20): the first
+      # half (piston_on_pin) meets its goal on seeds 1..10; the whole plan compiles, and without
+      # noise the rod goes onto the pin's tip, but the piston, hanging tilted 0.016 rad on its one
+      # thin boss, creeps along the pin in the simulator meanwhile (docs/physics.md, Limits), so
+      # the rod's last push misses the boss it is aimed at.
       - name: CAVITY-BOX
         type: cuboid-hole
-        size: [0.34, 0.14, 0.45]
+        size: [0.469, 0.26, 0.45]
         link: {to: BODY, offset: [0, 0, -0.05]}
       - name: CAVITY-LEFT
         type: cylinder-hole
-        radius: 0.17
+        radius: 0.2345
         length: 0.45
-        link: {to: BODY, offset: [0, 0.07, -0.05]}
+        link: {to: BODY, offset: [0, 0.045, -0.05]}
       - name: CAVITY-RIGHT
         type: cylinder-hole
-        radius: 0.17
+        radius: 0.2345
         length: 0.45
-        link: {to: BODY, offset: [0, -0.07, -0.05]}
+        link: {to: BODY, offset: [0, -0.045, -0.05]}

@@ -321,10 +321,16 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       pick_place(i, step, std::move(sp), "The jaws open and the hand lifts what they held out.");
       continue;
     }
+    if (step.op == "PUSH-INTO") {
+      StepPlan sp = PlanPushIntoStep(&state, scenario, step, policy);
+      pick_place(i, step, std::move(sp),
+                 "The pin is pushed home against the closed vise (Fig 1.3 (d)).");
+      continue;
+    }
     if (step.op != "INSERT")
       throw std::runtime_error(fmt::format(
           "{}: plan step {} ({}) is not compiled yet: the feedback planner compiles GRASP, "
-          "PLACE-IN-VISE, INSERT, UNGRASP and REMOVE-FROM-VISE (PUSH-INTO waits on issue #7)",
+          "PLACE-IN-VISE, INSERT, UNGRASP, REMOVE-FROM-VISE and PUSH-INTO",
           step.loc.ToString(), i + 1, step.op));
     {
       StepPlan approach = PlanInsertApproach(&state, scenario, step, policy);

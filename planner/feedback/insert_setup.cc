@@ -29,6 +29,15 @@ CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePos
     f.component = part.FindComponent(ref[1].text);
     if (f.component < 0)
       throw InputError(ref[1].loc, "part " + part.name + " has no component " + ref[1].text);
+    if (want_hole && part.component(f.component).primitive.type == PrimitiveType::kCylinder) {
+      // [ROD SMALL-END] names the solid around the hole (Fig 1.8's PUSH-INTO): its hole.
+      for (std::size_t c = 0; c < part.components.size(); ++c) {
+        if (part.components[c].primitive.type == type && part.components[c].parent == f.component) {
+          f.component = static_cast<int>(c);
+          break;
+        }
+      }
+    }
     if (part.component(f.component).primitive.type != type)
       throw InputError(ref[1].loc, fmt::format("{} {} is not {}", part.name, ref[1].text, what));
   } else {

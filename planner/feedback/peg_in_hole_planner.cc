@@ -382,6 +382,34 @@ class Planner {
           "{}: {} has no legal displacement: {} and {} do not overlap under an uncertainty of "
           "{:.4g} in",
           e.step->loc.ToString(), e.Label(), e.step->such_that->ToString(), why2, E));
+    // (3) accidental contacts (V.2): the shift stops short of the first point, over the whole
+    // range of poses, where it may touch anything (the wall of the piston's cavity beside the
+    // pin's tip), when a legal shift is left; otherwise the contact stays a predicted error.
+    {
+      const double reach = 2 * (Fixed().radius + Moving().radius) + E;
+      const double far = rel.side < 0 ? std::max(legal.lo, -reach) : std::min(legal.hi, reach);
+      const double start = NewMotion(e, spec.axis).start;
+      const std::vector<PredictedContact> ahead =
+          TranslationHistory(sim_, pose_, k, far, start, &out_->stats);
+      Interval clear = legal;
+      std::string nearest;
+      for (const PredictedContact& hit : ahead) {
+        const double first = (rel.side < 0 ? hit.axis_range.hi : hit.axis_range.lo) - start;
+        const Interval before = rel.side < 0 ? Interval(first, 1e3) : Interval(-1e3, first);
+        if (before.Intersect(clear) != clear) nearest = hit.world.ToString();
+        clear = clear.Intersect(before);
+      }
+      if (!nearest.empty()) {
+        if (!clear.IsEmpty()) {
+          why2 += fmt::format("; to stay clear of {}, which a longer shift may touch, [{}, {}]",
+                              nearest, Num(clear.lo), Num(clear.hi));
+          legal = clear;
+        } else {
+          why2 += fmt::format("; no legal shift stays clear of {}, so touching it is an error",
+                              nearest);
+        }
+      }
+    }
     // The midpoint leaves the most margin to both bounds (V.4), unless a later step rules it out
     // (V.3.1's backward relaxation): the edge scans after the landing need the peg's tip inside the
     // rim, and (found by sampling the range) do not get it from every legal shift. On a mouth cut
@@ -936,10 +964,10 @@ class Planner {
       const PredictedContact& stop = all.front();
       if (!fits.Contains(stop.axis_range.lo) || !fits.Contains(stop.axis_range.hi))
         throw InfeasibleError(fmt::format(
-            "{}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in [{}, "
-            "{}]",
-            e.step->loc.ToString(), e.Label(), stop.world.ToString(), Num(stop.axis_range.lo),
-            Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi)));
+            "{}: {}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in "
+            "[{}, {}]",
+            e.step->loc.ToString(), e.Label(), stop.moving.ToString(), stop.world.ToString(),
+            Num(stop.axis_range.lo), Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi)));
       for (const PredictedContact& c : all) {
         if (c.axis_range.lo <= stop.axis_range.hi) m.contacts.push_back(c);
       }

@@ -7,6 +7,7 @@
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
+#include "engine/constraints/goal.h"
 #include "engine/spatial/world.h"
 #include "planner/feedback/insert_setup.h"
 #include "planner/pickplace/path.h"
@@ -66,9 +67,13 @@ spatial::SpatialObject CarriedObject(const PlanState& s, const RobotModel& robot
                                      const RigidTransform& X_WH) {
   spatial::SpatialObject hand = spatial::HandObject(robot.hand, X_WH, s.scene.hand.opening);
   if (s.held.part < 0) return hand;
-  return spatial::MergeObjects(
+  hand = spatial::MergeObjects(
       "HAND", hand,
       spatial::PartObject(s.scene.part(s.held.part), X_WH * s.held.X_HP, s.held.part));
+  for (const auto& [part, X_HP] : s.held.carried)
+    hand = spatial::MergeObjects("HAND", hand,
+                                 spatial::PartObject(s.scene.part(part), X_WH * X_HP, part));
+  return hand;
 }
 
 PlannedMotion BaseMotion(const AssemblyStep& step, const std::string& label, Axis axis) {
@@ -219,6 +224,28 @@ void PlanState::SetHand(const RigidTransform& X_WH, double opening) {
   scene.hand.angle = Yaw(X_WH.rotation());
   scene.hand.opening = opening;
   scene.hand.given = true;
+  for (const auto& [part, X_HP] : held.carried) {
+    Placement* pl = MutablePlacement(&scene, part);
+    pl->frame = PlacementFrame::kTable;
+    pl->X_FP = X_WH * X_HP;
+  }
+}
+
+std::vector<int> PlanState::Joined(int part) const {
+  std::vector<int> out;
+  std::vector<int> todo = {part};
+  while (!todo.empty()) {
+    const int p = todo.back();
+    todo.pop_back();
+    for (const auto& [a, b] : fits) {
+      for (const int q : {a == p ? b : -1, b == p ? a : -1}) {
+        if (q < 0 || q == part || std::find(out.begin(), out.end(), q) != out.end()) continue;
+        out.push_back(q);
+        todo.push_back(q);
+      }
+    }
+  }
+  return out;
 }
 
 RigidTransform PlanState::PartPose(int part) const {
@@ -268,6 +295,7 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
   const RobotModel& robot = scenario.robot;
   std::vector<int> exclude;
   if (state->held.part >= 0) exclude.push_back(state->held.part);
+  for (const auto& [part, X_HP] : state->held.carried) exclude.push_back(part);
   if (ignore_part >= 0) exclude.push_back(ignore_part);
   const spatial::SpatialWorld world = StateWorld(*state, exclude);
   const RigidTransform X0 = state->X_WH();
@@ -279,6 +307,8 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
   if (state->held.part >= 0) {
     const auto [lo, hi] = ZExtent(state->scene.part(state->held.part), state->held.X_HP);
     below = std::max(0.0, -lo);
+    for (const auto& [part, X_HP] : state->held.carried)
+      below = std::max(below, -ZExtent(state->scene.part(part), X_HP).first);
   }
   const double clearance = 0.1 + robot.axis(Axis::kZ).accuracy;
   const double top = WorldTop(world);
@@ -637,13 +667,21 @@ StepPlan PlanRemoveFromViseStep(PlanState* state, const Scenario& scenario,
                                          "{:.4g} + 0.01",
                                          Num(v.opening), Num(vg1), q.name, clear)));
   v.opening = vg1;
-  // What the jaws held now goes with the held part (it is on it, or it is it).
+  // What the jaws held now goes with the held part (it is on it, or it is it), and so does
+  // everything fitted to either (the rod on the pin in the piston).
   const RigidTransform X_WH = state->X_WH();
   const RigidTransform X_WQ = state->PartPose(in_vise);
   Placement* pl = MutablePlacement(&state->scene, in_vise);
   pl->frame = PlacementFrame::kTable;
   pl->X_FP = X_WQ;
   state->clamped = -1;
+  for (const int j : state->Joined(part))
+    state->held.carried.emplace_back(j, X_WH.inverse() * state->PartPose(j));
+  if (in_vise != part && std::none_of(state->held.carried.begin(), state->held.carried.end(),
+                                      [&](const auto& c) { return c.first == in_vise; }))
+    throw InfeasibleError(
+        fmt::format("{}: REMOVE-FROM-VISE of [{}]: the vise holds [{}], which is not fitted to it",
+                    step.loc.ToString(), p.name, q.name));
   // Rise clear of the jaws: the lowest point of what comes out above their top.
   const double jaw_top = (v.X_TV(v.angle) * Eigen::Vector3d(0, 0, v.jaw_size.z() / 2)).z();
   const auto [lo_q, hi_q] = ZExtent(q, X_WQ);
@@ -656,10 +694,6 @@ StepPlan PlanRemoveFromViseStep(PlanState* state, const Scenario& scenario,
                                          Num(rise), q.name)));
   state->SetHand(RigidTransform(X_WH.rotation(), X_WH.translation() + Eigen::Vector3d(0, 0, rise)),
                  state->scene.hand.opening);
-  if (in_vise != part) {
-    // Carried along with the held part (not modeled in the hand: the next steps see its pose).
-    pl->X_FP = RigidTransform(Eigen::Vector3d(0, 0, rise)) * X_WQ;
-  }
   return out;
 }
 
@@ -737,6 +771,172 @@ void AfterInsert(PlanState* state, const OperationPlan& op) {
   // 0; the hand turned back to its starting angle.
   const RigidTransform X_WH(s.X_WH.rotation(), s.X_WLocal * Eigen::Vector3d(x_end, 0, 0));
   state->SetHand(X_WH, state->scene.hand.opening);
+  state->fits.emplace_back(s.moving().part, s.fixed().part);
+}
+
+StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                          const ErrorPolicy& policy) {
+  const RobotModel& robot = scenario.robot;
+  const int peg = StepPart(state->scene, step);
+  const Part& pp = state->scene.part(peg);
+  const std::string label = "PUSH-INTO/" + pp.name;
+  auto fail = [&](const std::string& why) {
+    return InfeasibleError(
+        fmt::format("{}: PUSH-INTO of [{}]: {}", step.loc.ToString(), pp.name, why));
+  };
+  if (state->held.part < 0) throw fail("the hand holds nothing");
+  auto carried = std::find_if(state->held.carried.begin(), state->held.carried.end(),
+                              [&](const auto& c) { return c.first == peg; });
+  if (carried == state->held.carried.end())
+    throw fail(fmt::format("it is not in [{}], which the hand holds",
+                           state->scene.part(state->held.part).name));
+  if (!state->scene.vise) throw fail("the workcell has no vise to push it against");
+  if (state->clamped >= 0) throw fail("the vise holds a part: its jaws cannot close");
+  // The FITS-IN constraints: the one with a hole of the held part is the push's goal.
+  const sexpr::Node* st = step.Arg("SUCH-THAT");
+  std::vector<const sexpr::Node*> fits;
+  if (st != nullptr) {
+    if (st->Head() == "FITS-IN") fits.push_back(st);
+    if (st->Head() == "AND")
+      for (std::size_t i = 1; i < st->size(); ++i)
+        if ((*st)[i].Head() == "FITS-IN") fits.push_back(&(*st)[i]);
+  }
+  const Scenario here = ScenarioAt(scenario, *state);
+  std::optional<InsertSetup> goal;
+  for (const sexpr::Node* f : fits) {
+    if (f->size() != 3 || !(*f)[2].IsList() || (*f)[2].size() < 1 || !(*f)[2][0].IsSymbol() ||
+        state->scene.FindPart((*f)[2][0].text) != state->held.part)
+      continue;
+    const InsertSetup s = ResolveInsert(here, (*f)[1], (*f)[2]);
+    if (s.fixed().part == peg && s.moving().part == state->held.part) goal = s;
+  }
+  if (!goal)
+    throw fail(
+        fmt::format("its SUCH-THAT names no (FITS-IN [{}] [{} HOLE]) with a hole of the "
+                    "part in the hand",
+                    pp.name, state->scene.part(state->held.part).name));
+  const CylinderFeature& pin = goal->fixed();
+  const CylinderFeature& hole = goal->moving();
+  const Eigen::Vector3d a = pin.X_WC.rotation().col(2);
+  if (std::abs(a.z()) > 1e-6) throw fail("its axis is not horizontal");
+  const double o = (pin.X_WC.translation() - hole.X_WC.translation()).dot(a);
+  const double s = o >= 0 ? 1.0 : -1.0;  // the side the peg sticks out of the hole on
+  const double free_play = 0.5 * (hole.length - pin.length);
+  if (free_play < 0)
+    throw fail(fmt::format("it is longer ({:.4g} in) than [{} {}] ({:.4g} in)", pin.length,
+                           hole.part_name, hole.component_name, hole.length));
+  const double d = std::abs(o) - free_play;  // how far it must go in
+  if (d <= robot.axis(Axis::kX).resolution) throw fail("it is in already");
+  // The jaws' front face (V's x = 0, facing +x), closed: the peg's protruding end comes to it
+  // pointing along -x_V, at the jaws' mid-height, on their middle.
+  Vise& v = *state->scene.vise;
+  const RigidTransform X_TV = v.X_TV(v.angle);
+  const Eigen::Vector3d x_V = X_TV.rotation().col(0);
+  if (std::abs(x_V.z()) > 1e-6) throw fail("the vise is turned: its jaws' face is not upright");
+  const bool along_x = std::abs(x_V.x()) > 0.5;
+  const Axis axis = along_x ? Axis::kX : Axis::kY;
+  const int k = along_x ? 0 : 1;
+  const double toward = -x_V[k] > 0 ? 1.0 : -1.0;  // the push's direction along the axis
+  StepPlan out;
+  out.motions.push_back(Move(step, label + "/CLOSE-VISE", Axis::kVG, v.opening, 0.0, policy,
+                             "close the jaws: the peg is pushed against their front face "
+                             "(Fig 1.3 (d): \"pushing it against the closed vise\")"));
+  v.opening = 0.0;
+  // Along the push, the peg's end is known to the held part's placement in the hand, the
+  // axis's accuracy, and the depth the first push left (its reading's tolerance).
+  const double acc = robot.axis(axis).accuracy, res = robot.axis(axis).resolution;
+  const double u_end = state->held.uncertainty.position_radius + 2 * acc + 2 * res;
+  const double u_depth = acc + 2 * res;
+  const double standoff = u_end + 0.02;
+  const RigidTransform X_WH = state->X_WH();
+  const Eigen::Vector3d end_W = pin.X_WC.translation() + s * 0.5 * pin.length * a;
+  const Eigen::Vector3d end_H = X_WH.inverse() * end_W;
+  // Turn so that the protruding end points at the jaws (the smaller of the turns).
+  const Eigen::Vector3d out_dir = s * a;
+  double turn = Wrap(std::atan2(-x_V.y(), -x_V.x()) - std::atan2(out_dir.y(), out_dir.x()));
+  const Eigen::Matrix3d R = RotationZ(turn) * X_WH.rotation();
+  const double face_z = v.X_V_jaw(1, 0.0).translation().z();  // the jaws' mid-height in V
+  const Eigen::Vector3d end_goal = X_TV * Eigen::Vector3d(standoff, 0, face_z);
+  const RigidTransform X_goal(R, end_goal - R * end_H);
+  out.notes.push_back(fmt::format(
+      "Push: [{}]'s end that sticks out of [{} {}] ({:.4g} in beyond the {:.4g} in the hole "
+      "leaves free) goes {:.4g} in before the closed jaws' face (its uncertainty along the push "
+      "{:.4g} + 0.02), and the hand pushes it in.",
+      pp.name, hole.part_name, hole.component_name, d, 2 * free_play, standoff, u_end));
+  for (PlannedMotion& m : Transfer(state, scenario, step, X_goal, label + "/APPROACH", policy))
+    out.motions.push_back(std::move(m));
+  const double h0 = X_goal.translation()[k];
+  const double touch = h0 + toward * standoff;  // the hand where the end meets the face
+  const std::string end_feature = s * pin.X_WC.rotation().col(2).dot(a) > 0 ? "TOP" : "BOTTOM";
+  auto contact = [&](const FeatureName& moving, double at, double u) {
+    PredictedContact c;
+    c.moving = moving;
+    c.world = FeatureName{"VISE", "*", "FRONT"};
+    c.axis_range = spatial::Interval(std::min(at - u, at + u), std::max(at - u, at + u));
+    c.role = ContactRole::kDesired;
+    c.unavoidable = true;
+    return c;
+  };
+  auto guarded = [&](const std::string& what, double from, double to, const std::string& guard,
+                     const PredictedContact& c, const std::string& why) {
+    PlannedMotion m = BaseMotion(step, label + "/" + what, axis);
+    m.start = from;
+    m.amount = m.end = to;
+    m.guard_parameter = guard;
+    m.must_contact = true;
+    m.expected_termination = "FORCE";
+    m.contacts.push_back(c);
+    m.explain.push_back(why);
+    ErrorQuestion q;
+    q.motion = m.label;
+    q.kind = "missed-contact";
+    q.question =
+        fmt::format("{} may end without its desired contact: ignore, fatal, or correct?", m.label);
+    policy.Decide(&q, "");
+    m.questions.push_back(q);
+    return m;
+  };
+  const double touch_end = touch + toward * (u_end + 2 * res);
+  out.motions.push_back(guarded(
+      "TOUCH", h0, touch_end, "detect-contact",
+      contact(FeatureName{pin.part_name, pin.component_name, end_feature}, touch, u_end),
+      fmt::format("towards the jaws until [{}]'s end meets their face, at {} within {:.4g} (its "
+                  "uncertainty along the push); the motion goes {:.4g} past it",
+                  pp.name, Num(touch), u_end, u_end + 2 * res)));
+  // Pushed on, the peg slides into the hole until the held part's side meets the face as well:
+  // the peg's end is then flush with the hole's mouth.
+  const double seated = touch + toward * d;
+  const double push_end = seated + toward * (u_end + u_depth + 2 * res);
+  out.motions.push_back(guarded(
+      "PUSH", touch, push_end, "inserting-force",
+      contact(FeatureName{hole.part_name, "*", "*"}, seated, u_end + u_depth),
+      fmt::format("push on with up to the inserting force: [{}] slides {:.4g} in into [{} {}] "
+                  "(its offset {:.4g} less the {:.4g} the hole leaves free on each side) until "
+                  "[{}] meets the face too, at {} within {:.4g} (the end's {:.4g} + the first "
+                  "push's depth {:.4g}); a stop before means it jammed",
+                  pp.name, d, hole.part_name, hole.component_name, std::abs(o), free_play,
+                  hole.part_name, Num(seated), u_end + u_depth, u_end, u_depth)));
+  const double back = seated - toward * (0.05 + u_end + u_depth);
+  out.motions.push_back(Move(step, label + "/BACK-OFF", axis, seated, back, policy,
+                             fmt::format("back off to {}: clear of the face", Num(back))));
+  // The state: the peg in the hole, flush with its mouth; the hand backed off.
+  const Eigen::Vector3d a_H = X_WH.rotation().transpose() * a;
+  carried->second = RigidTransform(Eigen::Vector3d(-s * d * a_H)) * carried->second;
+  Eigen::Vector3d p_end = X_goal.translation();
+  p_end[k] = back;
+  state->SetHand(RigidTransform(X_goal.rotation(), p_end), state->scene.hand.opening);
+  // Every FITS-IN asked for holds now, nominally.
+  std::vector<RigidTransform> X_TP;
+  for (std::size_t i = 0; i < state->scene.parts.size(); ++i) {
+    X_TP.push_back(static_cast<int>(i) == state->held.part ? state->X_WH() * state->held.X_HP
+                                                           : state->PartPose(static_cast<int>(i)));
+  }
+  for (const sexpr::Node* f : fits) {
+    const GoalResult r = EvaluateGoal(*f, state->scene, X_TP);
+    if (!r.met)
+      throw fail(fmt::format("after the push {} does not hold: {}", f->ToString(), r.explanation));
+  }
+  return out;
 }
 
 }  // namespace lama::feedback

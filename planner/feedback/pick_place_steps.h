@@ -32,15 +32,23 @@ struct HeldGrasp {
   RigidTransform X_HP;               // nominal pose of the part in the hand
   PlacementUncertainty uncertainty;  // of that pose (V.2.1)
   std::string gset;                  // "LGSET[3] of PIN", for comments
+  // Parts that go with it, fitted on it or into it (the pin in the piston, the rod on the pin,
+  // once REMOVE-FROM-VISE lifts them out together), and their nominal poses in the hand.
+  std::vector<std::pair<int, RigidTransform>> carried;
 };
 
 struct PlanState {
   SceneModel scene;  // placements as the plan leaves them; scene.hand is where the hand is
   HeldGrasp held;    // held.part < 0: the hand is empty
   int clamped = -1;  // the part the vise's jaws clamp, or -1
+  // (moving, fixed) parts of each INSERT done: the two stay together (one on the other).
+  std::vector<std::pair<int, int>> fits;
 
   RigidTransform X_WH() const;
+  // The hand is now at X_WH: the parts it carries with the held one go with it.
   void SetHand(const RigidTransform& X_WH, double opening);
+  // The parts joined to `part` by the fits made so far, directly or through others, not itself.
+  std::vector<int> Joined(int part) const;
   // The part's nominal pose in W.
   RigidTransform PartPose(int part) const;
 };
@@ -77,8 +85,16 @@ StepPlan PlanRemoveFromViseStep(PlanState* state, const Scenario& scenario,
 StepPlan PlanInsertApproach(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
                             const ErrorPolicy& policy);
 // After an INSERT: the held part where the operation leaves it (nominally mated at the last
-// motion's end), the hand there.
+// motion's end), the hand there; the two parts fitted together.
 void AfterInsert(PlanState* state, const OperationPlan& op);
+
+// PUSH-INTO OBJ: [PEG] SUCH-THAT: (AND (FITS-IN [PEG] [HELD HOLE]) ...) with the held part
+// carrying the peg partly in its hole (Fig 1.8's last operation, Fig 1.3 (d)): the jaws close,
+// the peg's protruding end is brought before their front face, and the hand pushes it against
+// the face until the held part's side meets the face too, which leaves the peg's end flush with
+// the hole's mouth.
+StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
+                          const ErrorPolicy& policy);
 
 // The MOVE motions of a transfer of the hand (and what it holds) from where it is to X_WH_goal:
 // rise above everything between, turn, travel, descend. Each segment's swept volume is intersected

@@ -476,22 +476,37 @@ TEST(FeedbackPickPlaceTest, TheGraspFollowsTheCavity) {
   // crown faces down on the table).
   const std::string path = VariantScenario(
       "shallow_cavity",
-      {{"size: [0.34, 0.14, 0.45]\n        link: {to: BODY, offset: [0, 0, -0.05]}",
-        "size: [0.34, 0.14, 0.41]\n        link: {to: BODY, offset: [0, 0, -0.07]}"},
-       {"length: 0.45\n        link: {to: BODY, offset: [0, 0.07, -0.05]}",
-        "length: 0.41\n        link: {to: BODY, offset: [0, 0.07, -0.07]}"},
-       {"length: 0.45\n        link: {to: BODY, offset: [0, -0.07, -0.05]}",
-        "length: 0.41\n        link: {to: BODY, offset: [0, -0.07, -0.07]}"}},
+      {{"size: [0.469, 0.26, 0.45]\n        link: {to: BODY, offset: [0, 0, -0.05]}",
+        "size: [0.469, 0.26, 0.41]\n        link: {to: BODY, offset: [0, 0, -0.07]}"},
+       {"length: 0.45\n        link: {to: BODY, offset: [0, 0.045, -0.05]}",
+        "length: 0.41\n        link: {to: BODY, offset: [0, 0.045, -0.07]}"},
+       {"length: 0.45\n        link: {to: BODY, offset: [0, -0.045, -0.05]}",
+        "length: 0.41\n        link: {to: BODY, offset: [0, -0.045, -0.07]}"}},
       "piston_on_pin.yaml");
   const Scenario base_s = LoadScenario(Src("scenarios/piston_on_pin.yaml"));
   const Scenario var_s = LoadScenario(path);
   const MassProperties m0 = base_s.scene.PartMass(base_s.scene.FindPart("PISTON"));
   const MassProperties m1 = var_s.scene.PartMass(var_s.scene.FindPart("PISTON"));
-  // 0.04 in more of the cavity's section in cast iron (7.2 g/cm^3): the union of the two circles
-  // (radius 0.17, 0.14 apart) and the box is the 0.14 x 0.34 band plus one circle, 0.1384 in^2:
-  // 0.653 g.
-  const double section = 0.14 * 0.34 + kPi * 0.17 * 0.17;
-  EXPECT_NEAR(m1.mass_kg - m0.mass_kg, 0.04 * section * kCubicCmPerCubicInch * 7.2 / 1000, 5e-6);
+  // 0.04 in more of the cavity's section in cast iron (7.2 g/cm^3). The section is the union of
+  // the box and the two circles, integrated across y from the shipped components.
+  const Part& piston = base_s.scene.part(base_s.scene.FindPart("PISTON"));
+  const Primitive& box = piston.component(piston.FindComponent("CAVITY-BOX")).primitive;
+  const Component& left = piston.component(piston.FindComponent("CAVITY-LEFT"));
+  const double r = left.primitive.radius, yc = std::abs(left.X_PC.translation().y());
+  double section = 0;
+  const int n = 200000;
+  const double y_max = std::max(yc + r, box.size.y() / 2);
+  for (int i = 0; i < n; ++i) {
+    const double y = -y_max + 2 * y_max * (i + 0.5) / n;
+    double half = std::abs(y) <= box.size.y() / 2 ? box.size.x() / 2 : 0.0;
+    for (const double c : {yc, -yc})
+      if (std::abs(y - c) < r) half = std::max(half, std::sqrt(r * r - (y - c) * (y - c)));
+    section += 2 * half * (2 * y_max / n);
+  }
+  // (The mass adds back the holes' overlaps on a 64 x 64 grid of their sections, part.h: within
+  // 1% here.)
+  const double more = 0.04 * section * kCubicCmPerCubicInch * 7.2 / 1000;
+  EXPECT_NEAR(m1.mass_kg - m0.mass_kg, more, 0.01 * more);
   EXPECT_GT(m1.com_P.z(), m0.com_P.z());
   const CompileResult base = CompileFile(Src("scenarios/piston_on_pin.yaml"));
   const CompileResult shallow = CompileFile(path);
@@ -502,19 +517,10 @@ TEST(FeedbackPickPlaceTest, TheGraspFollowsTheCavity) {
 // The pin is picked up by its two end faces (LGSET[2]): the fingers center it along its axis to
 // the g axis's accuracy, and clamped in the vise with that axis along the jaws it stays known
 // there to that and the hand's accuracy when it put it down (PlacementUncertainty::along). The
-// rod, held by its shaft-end's end faces, is centered along the fit by the fingers too. So its
-// insertion starts 2 x (pin + rod + axis accuracy) + 0.01 out from the pin's tip, numbers that
-// follow the robot's g accuracy. (The plan's second INSERT does not fit in the shipped cavity
-// yet: the compile stops there, and its message shows the numbers.)
+// rod, held by its bar's faces across the fit, is centered along it by the fingers too. So its
+// insertion (the plan's second INSERT) starts 2 x (pin + rod + axis accuracy) + 0.01 out from the
+// pin's tip, numbers that follow the robot's g accuracy.
 TEST(FeedbackPickPlaceTest, TheClampedPinIsKnownAlongItsAxisByTheGraspOnItsEnds) {
-  auto approach_error = [](const std::string& path) {
-    try {
-      CompileFile(path);
-    } catch (const InfeasibleError& e) {
-      return std::string(e.what());
-    }
-    return std::string("compiled");
-  };
   for (const double g_acc : {0.002, 0.004}) {
     const std::string path = VariantScenario(
         "along_g" + std::to_string(static_cast<int>(g_acc * 1000)), {}, "piston_assembly.yaml");
@@ -529,19 +535,28 @@ TEST(FeedbackPickPlaceTest, TheClampedPinIsKnownAlongItsAxisByTheGraspOnItsEnds)
     const double xy = scenario.robot.axis(Axis::kX).accuracy;
     const double rod_placement = 0.01 + xy;  // the rod's table placement + the grasp's x accuracy
     const double pin = g_acc + xy, rod = g_acc, along = pin + rod + xy;
-    const std::string e = approach_error(path);
-    EXPECT_NE(e.find("INSERT/APPROACH"), std::string::npos) << e;
-    EXPECT_NE(e.find(fmt::format("mouth {:.4g} in out from the free end", 2 * along + 0.01)),
-              std::string::npos)
-        << e;
-    EXPECT_NE(e.find(fmt::format("({:.4g} along it = PISTON-PIN {:.4g} + PISTON-ROD {:.4g} + axis "
-                                 "accuracy {:.4g})",
-                                 along, pin, rod, xy)),
-              std::string::npos)
-        << e;
-    // Across the fit the rod's placement in the hand is what is not centered.
-    EXPECT_NE(e.find(fmt::format("PISTON-ROD placement {:.4g}", rod_placement)), std::string::npos)
-        << e;
+    const CompileResult r = CompileFile(path);
+    // The rod's approach, in the program's notes for the second INSERT.
+    const std::size_t second = r.program.find("Plan step 8:");
+    ASSERT_NE(second, std::string::npos);
+    EXPECT_NE(
+        r.program.find(fmt::format("its mouth {:.4g} in out from the free end", 2 * along + 0.01),
+                       second),
+        std::string::npos);
+    // The rod's DROP-INTO explains the sum along the fit and, across it, the rod's placement in
+    // the hand (what the fingers do not center).
+    bool said_along = false, said_across = false;
+    for (const std::string& line : r.explain) {
+      if (line.rfind("INSERT/DO/PEG-IN-HOLE/DROP/DROP-INTO/ROTATE", 0) != 0) continue;
+      said_along = said_along ||
+                   line.find(fmt::format("({:.4g} along it = PISTON-PIN {:.4g} + PISTON-ROD {:.4g} "
+                                         "+ axis accuracy {:.4g})",
+                                         along, pin, rod, xy)) != std::string::npos;
+      said_across = said_across || line.find(fmt::format("PISTON-ROD placement {:.4g}",
+                                                         rod_placement)) != std::string::npos;
+    }
+    EXPECT_TRUE(said_along) << g_acc;
+    EXPECT_TRUE(said_across) << g_acc;
   }
 }
 
@@ -600,6 +615,69 @@ TEST(FeedbackPickPlaceTest, TheGraspChecksCatchMissingAndMisplacedParts) {
     EXPECT_NE(result.find(c.message), std::string::npos) << c.fault << result;
     EXPECT_NE(result.find("\"line\""), std::string::npos) << result;
   }
+}
+
+// The centre of the desired contact predicted for the pick-and-place motion labelled `label`.
+double ContactCenter(const CompileResult& r, const std::string& label) {
+  for (const nlohmann::json& op : r.predictions.at("operations"))
+    for (const nlohmann::json& m : op.at("motions"))
+      if (m.at("label") == label)
+        for (const nlohmann::json& c : m.at("contacts"))
+          if (c.at("role") == "desired")
+            return 0.5 *
+                   (c.at("axis_range")[0].get<double>() + c.at("axis_range")[1].get<double>());
+  throw std::runtime_error("no desired contact for " + label);
+}
+
+// Fig 1.8 whole: the pin into the vise, the piston partly onto it, the rod onto its tip inside the
+// piston, the piston with both out of the vise, the pin pushed home against the closed jaws. The
+// push goes as far as the pin sticks out of the piston: its length less the partial insertion's
+// depth, a number that follows the plan's PARTLY.
+TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
+  const Scenario s = LoadScenario(Src("scenarios/piston_assembly.yaml"));
+  const double pin_length =
+      s.scene.part(s.scene.FindPart("PISTON-PIN")).component(0).primitive.length;
+  for (const double depth : {0.25, 0.27}) {
+    std::string path = Src("scenarios/piston_assembly.yaml");
+    if (depth != 0.25) {
+      path = VariantScenario("partly_027", {}, "piston_assembly.yaml");
+      std::string text = ReadFile(path);
+      const std::string from = "(PARTLY (FITS-IN OBJ1 OBJ2) 0.25)";
+      ASSERT_NE(text.find(from), std::string::npos);
+      text.replace(text.find(from), from.size(), "(PARTLY (FITS-IN OBJ1 OBJ2) 0.27)");
+      WriteFile(path, text);
+    }
+    const CompileResult r = CompileFile(path);
+    ASSERT_EQ(r.predictions.at("operations").size(), 15u) << depth;  // two INSERTs: approach + do
+    const double touch = ContactCenter(r, "PUSH-INTO/PISTON-PIN/TOUCH");
+    const double seated = ContactCenter(r, "PUSH-INTO/PISTON-PIN/PUSH");
+    EXPECT_NEAR(std::abs(seated - touch), pin_length - depth, 1e-4) << depth;
+    EXPECT_NE(r.program.find("(PUSH-INTO OBJ: [PISTON-PIN]"), std::string::npos);
+  }
+}
+
+// The rod's DROP-INTO inside the piston's cavity: the V.4 midpoint of the legal shifts would put
+// the rod's bar and small end against the cavity's wall; the shift stops short of where that may
+// begin (V.2: the range of starts that avoids accidental contacts), and touches nothing.
+TEST(FeedbackPickPlaceTest, TheRodsShiftStaysClearOfTheCavity) {
+  const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
+  ASSERT_EQ(r.operations.size(), 2u);
+  const OperationPlan& rod = r.operations[1];
+  const PlannedMotion* shift = nullptr;
+  for (const PlannedMotion& m : rod.motions)
+    if (m.label.find("DROP-INTO/SHIFT") != std::string::npos) shift = &m;
+  ASSERT_NE(shift, nullptr);
+  EXPECT_TRUE(shift->contacts.empty());
+  EXPECT_EQ(shift->guard_parameter, "emergency-stop");
+  bool said = false;
+  for (const std::string& line : shift->explain)
+    said = said || line.find("to stay clear of PISTON/CAVITY") != std::string::npos;
+  EXPECT_TRUE(said);
+  // The midpoint of LEFT-OF (E past the axis) and the landing's CONTACT (the mouth within
+  // r_pin + r_hole cos(tilt) of the face's center) would have been twice as far out or more.
+  const double E = 0.022, w = 0.0805 + 0.081 * std::cos(0.1);
+  EXPECT_LT(std::abs(shift->amount), 0.5 * (E + w) * 0.5);
+  EXPECT_GE(std::abs(shift->amount), E);
 }
 
 }  // namespace

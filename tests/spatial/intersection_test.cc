@@ -218,16 +218,17 @@ TEST(IntersectionSceneTest, TheHandAboveThePistonMeetsItOnlyWhenLowered) {
   // Fingers open wider than the piston, tips 0.1 in above its top: nothing.
   const RigidTransform X_WH(top + Eigen::Vector3d(0, 0, 0.1));
   EXPECT_TRUE(Intersect(world, HandObject(robot.hand, X_WH, 0.8)).empty());
-  // Lowered 0.3 in with the fingers closed to 0.4 in: both fingers meet the piston's body; the
-  // boxes, in the hand frame, span the fingers' inner faces.
+  // Lowered 0.2 in with the fingers closed to 0.5 in (outside the cavity, 0.469 in wide along
+  // the hand's x): both fingers meet the piston's body; the boxes, in the hand frame, span the
+  // fingers' inner faces.
   const RigidTransform X_WH_low(top + Eigen::Vector3d(0, 0, -0.2));
-  const IntersectionReport r = Intersect(world, HandObject(robot.hand, X_WH_low, 0.4), X_WH_low);
+  const IntersectionReport r = Intersect(world, HandObject(robot.hand, X_WH_low, 0.5), X_WH_low);
   ASSERT_EQ(r.volumes.size(), 2u);
   for (const IntersectionVolume& v : r.volumes) {
     EXPECT_EQ(v.world_label, "PISTON BODY");
     EXPECT_NEAR(v.box_G.lo.z(), 0.0, 1e-9);  // the finger tips
     EXPECT_NEAR(v.box_G.hi.z(), 0.2, 1e-9);  // the piston's top
-    EXPECT_NEAR(std::min(std::abs(v.box_G.lo.x()), std::abs(v.box_G.hi.x())), 0.2, 1e-9);
+    EXPECT_NEAR(std::min(std::abs(v.box_G.lo.x()), std::abs(v.box_G.hi.x())), 0.25, 1e-9);
     // About the piston's axis (a polar grasp set's frame): the fingers meet it within its radius,
     // on opposite sides (theta about 0 and pi), between its top and 0.2 below.
     const RigidTransform X_WA(X_W_piston.translation());
@@ -235,7 +236,7 @@ TEST(IntersectionSceneTest, TheHandAboveThePistonMeetsItOnlyWhenLowered) {
     ASSERT_FALSE(polar.empty());
     double highest = -1;
     for (const AnnulusSection& s : polar) {
-      EXPECT_GE(s.r.lo, 0.2 - 1e-9);
+      EXPECT_GE(s.r.lo, 0.25 - 1e-9);
       EXPECT_LE(s.r.hi, 0.2945 / std::cos(kPi / 8) + 1e-9);
       EXPECT_GE(s.z.lo, 0.275 - 0.2 - 1e-9);  // the finger tips
       EXPECT_LT(s.theta.width, kPi / 2);
