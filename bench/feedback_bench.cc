@@ -2,7 +2,7 @@
 // MATE, PUSH-INTO; 9 motions, each simulated from 5-7 poses of the uncertainty range) into LLAMA,
 // the first half of the piston plan (Fig 1.8's steps 1-6: two GRASPs with their grasp sets,
 // PLACE-IN-VISE, two UNGRASPs, the transfer and a partial INSERT; 37 motions), and the whole
-// piston plan (Fig 1.8's thirteen steps, 75 motions), whose goal is under 2 s on one core.
+// piston plan (Fig 1.8's thirteen steps, 80 motions), whose goal is under 2 s on one core.
 // Run: build/release/bench/feedback_bench
 //
 //   BM_CompileRodOnPin     strategy library + scenario loaded once; Compile() per iteration

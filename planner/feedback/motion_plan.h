@@ -19,7 +19,10 @@ struct FeatureName {
   std::string part;
   std::string component;
   std::string feature;
-  std::string ToString() const { return part + "/" + component + "/" + feature; }
+  // "PART/COMPONENT/FEATURE"; a box body's surface has two ("TABLE/TOP": feature empty).
+  std::string ToString() const {
+    return part + "/" + component + (feature.empty() ? "" : "/" + feature);
+  }
 };
 
 enum class ContactRole { kDesired, kAccidental };

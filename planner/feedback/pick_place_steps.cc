@@ -102,6 +102,42 @@ PlannedMotion Move(const AssemblyStep& step, const std::string& label, Axis axis
   return m;
 }
 
+// A desired contact, unavoidable, that may begin anywhere in at +- u along the motion's axis.
+PredictedContact DesiredContact(const FeatureName& moving, const FeatureName& world, double at,
+                                double u) {
+  PredictedContact c;
+  c.moving = moving;
+  c.world = world;
+  c.axis_range = spatial::Interval(at - std::abs(u), at + std::abs(u));
+  c.role = ContactRole::kDesired;
+  c.unavoidable = true;
+  return c;
+}
+
+// A MOVE that must end on the contact `c` (guarded by `guard`): (CONTACT? in its range), any
+// other contact or none an ERROR.
+PlannedMotion GuardedMove(const AssemblyStep& step, const std::string& label, Axis axis,
+                          double from, double to, const std::string& guard,
+                          const PredictedContact& c, const ErrorPolicy& policy,
+                          const std::string& why) {
+  PlannedMotion m = BaseMotion(step, label, axis);
+  m.start = from;
+  m.amount = m.end = to;
+  m.guard_parameter = guard;
+  m.must_contact = true;
+  m.expected_termination = "FORCE";
+  m.contacts.push_back(c);
+  m.explain.push_back(why);
+  ErrorQuestion q;
+  q.motion = m.label;
+  q.kind = "missed-contact";
+  q.question =
+      fmt::format("{} may end without its desired contact: ignore, fatal, or correct?", m.label);
+  policy.Decide(&q, "");
+  m.questions.push_back(q);
+  return m;
+}
+
 // The top of everything in the world (the held part and `ignore` left out).
 double WorldTop(const spatial::SpatialWorld& world) {
   double top = 0.0;
@@ -603,6 +639,68 @@ StepPlan PlanUngraspStep(PlanState* state, const Scenario& scenario, const Assem
         "{}: UNGRASP of [{}]: the hand holds {}", step.loc.ToString(), p.name,
         state->held.part < 0 ? "nothing" : "[" + state->scene.part(state->held.part).name + "]"));
   const std::string label = "UNGRASP/" + p.name;
+  StepPlan out;
+  // Nothing but the hand holds it (out of the vise, the pin pushed home: the piston and all it
+  // carries in the air): it is put down first, where it started on the table, turned as it is.
+  const std::vector<int> joined = state->Joined(part);
+  const bool in_vise = state->clamped == part ||
+                       (state->clamped >= 0 &&
+                        std::find(joined.begin(), joined.end(), state->clamped) != joined.end());
+  const RigidTransform X_WP_now = state->X_WH() * state->held.X_HP;
+  double bottom = ZExtent(p, X_WP_now).first;
+  std::string lowest = p.name;
+  for (const auto& [q, X_HQ] : state->held.carried) {
+    const double b = ZExtent(state->scene.part(q), state->X_WH() * X_HQ).first;
+    if (b < bottom) {
+      bottom = b;
+      lowest = state->scene.part(q).name;
+    }
+  }
+  if (!in_vise && bottom > 0.02) {
+    const spatial::ScenePoses start = spatial::NominalScenePoses(scenario.scene);
+    const Placement* pl0 = scenario.scene.PlacementOf(part);
+    if (pl0 == nullptr || pl0->frame != PlacementFrame::kTable ||
+        !start.placed[static_cast<std::size_t>(part)])
+      throw InfeasibleError(fmt::format(
+          "{}: UNGRASP of [{}]: nothing holds it but the hand, and it has no place on the table "
+          "to be put down on (the scene does not start it there)",
+          step.loc.ToString(), p.name));
+    const RigidTransform X_WP0 = start.X_WP[static_cast<std::size_t>(part)];
+    if (std::abs((X_WP_now.rotation() * X_WP0.rotation().transpose())(2, 2) - 1) > 1e-6)
+      throw InfeasibleError(fmt::format(
+          "{}: UNGRASP of [{}]: nothing holds it but the hand, and it is not as it stood on the "
+          "table, turned about z, to be put down",
+          step.loc.ToString(), p.name));
+    // On the table the held part's bottom was at its start's; what it carries may hang lower.
+    const double lift = ZExtent(p, X_WP_now).first - bottom;
+    const double u = state->held.uncertainty.z + robot.axis(Axis::kZ).accuracy;
+    const double above = u + 0.05;
+    const Eigen::Vector3d p_rest(X_WP0.translation().x(), X_WP0.translation().y(),
+                                 X_WP0.translation().z() + lift);
+    const RigidTransform X_WH_above =
+        RigidTransform(X_WP_now.rotation(), p_rest + Eigen::Vector3d(0, 0, above)) *
+        state->held.X_HP.inverse();
+    out.notes.push_back(fmt::format(
+        "Put down: nothing but the hand holds [{}]; it goes back to where it started on the table "
+        "({}, {}), {} lowest, and is lowered onto it.",
+        p.name, Num(p_rest.x()), Num(p_rest.y()), lowest));
+    for (PlannedMotion& m :
+         Transfer(state, scenario, step, X_WH_above, label + "/PUT-DOWN", policy))
+      out.motions.push_back(std::move(m));
+    const double z_above = X_WH_above.translation().z();
+    const double z_rest = z_above - above;
+    const double res = robot.axis(Axis::kZ).resolution;
+    out.motions.push_back(GuardedMove(
+        step, label + "/PUT-DOWN/LOWER", Axis::kZ, z_above, z_rest - u - 2 * res, "detect-contact",
+        DesiredContact(FeatureName{lowest, "*", "*"}, FeatureName{"TABLE", "TOP", ""}, z_rest, u),
+        policy,
+        fmt::format("down until [{}] rests on the table: at {} within {:.4g} (the height's "
+                    "uncertainty in the hand + z accuracy); the motion goes {:.4g} past it",
+                    lowest, Num(z_rest), u, u + 2 * res)));
+    state->SetHand(RigidTransform(X_WH_above.rotation(),
+                                  X_WH_above.translation() - Eigen::Vector3d(0, 0, above)),
+                   state->scene.hand.opening);
+  }
   const double g0 = state->scene.hand.opening;
   const double clear = state->held.uncertainty.position_radius + robot.axis(Axis::kX).accuracy +
                        robot.axis(Axis::kG).accuracy;
@@ -614,7 +712,6 @@ StepPlan PlanUngraspStep(PlanState* state, const Scenario& scenario, const Assem
   (void)lo;
   const double rise = std::max(top, 0.0) + robot.axis(Axis::kZ).accuracy +
                       state->held.uncertainty.z + state->held.uncertainty.position_radius;
-  StepPlan out;
   PlannedMotion open = Move(
       step, label + "/OPEN", Axis::kG, g0, g1, policy,
       fmt::format("open the fingers from {} to {} in: each clears its face by {:.4g} = placement "
@@ -868,38 +965,13 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   const double h0 = X_goal.translation()[k];
   const double touch = h0 + toward * standoff;  // the hand where the end meets the face
   const std::string end_feature = s * pin.X_WC.rotation().col(2).dot(a) > 0 ? "TOP" : "BOTTOM";
-  auto contact = [&](const FeatureName& moving, double at, double u) {
-    PredictedContact c;
-    c.moving = moving;
-    c.world = FeatureName{"VISE", "*", "FRONT"};
-    c.axis_range = spatial::Interval(std::min(at - u, at + u), std::max(at - u, at + u));
-    c.role = ContactRole::kDesired;
-    c.unavoidable = true;
-    return c;
-  };
-  auto guarded = [&](const std::string& what, double from, double to, const std::string& guard,
-                     const PredictedContact& c, const std::string& why) {
-    PlannedMotion m = BaseMotion(step, label + "/" + what, axis);
-    m.start = from;
-    m.amount = m.end = to;
-    m.guard_parameter = guard;
-    m.must_contact = true;
-    m.expected_termination = "FORCE";
-    m.contacts.push_back(c);
-    m.explain.push_back(why);
-    ErrorQuestion q;
-    q.motion = m.label;
-    q.kind = "missed-contact";
-    q.question =
-        fmt::format("{} may end without its desired contact: ignore, fatal, or correct?", m.label);
-    policy.Decide(&q, "");
-    m.questions.push_back(q);
-    return m;
-  };
+  const FeatureName face{"VISE", "*", "FRONT"};
   const double touch_end = touch + toward * (u_end + 2 * res);
-  out.motions.push_back(guarded(
-      "TOUCH", h0, touch_end, "detect-contact",
-      contact(FeatureName{pin.part_name, pin.component_name, end_feature}, touch, u_end),
+  out.motions.push_back(GuardedMove(
+      step, label + "/TOUCH", axis, h0, touch_end, "detect-contact",
+      DesiredContact(FeatureName{pin.part_name, pin.component_name, end_feature}, face, touch,
+                     u_end),
+      policy,
       fmt::format("towards the jaws until [{}]'s end meets their face, at {} within {:.4g} (its "
                   "uncertainty along the push); the motion goes {:.4g} past it",
                   pp.name, Num(touch), u_end, u_end + 2 * res)));
@@ -907,9 +979,9 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   // the peg's end is then flush with the hole's mouth.
   const double seated = touch + toward * d;
   const double push_end = seated + toward * (u_end + u_depth + 2 * res);
-  out.motions.push_back(guarded(
-      "PUSH", touch, push_end, "inserting-force",
-      contact(FeatureName{hole.part_name, "*", "*"}, seated, u_end + u_depth),
+  out.motions.push_back(GuardedMove(
+      step, label + "/PUSH", axis, touch, push_end, "inserting-force",
+      DesiredContact(FeatureName{hole.part_name, "*", "*"}, face, seated, u_end + u_depth), policy,
       fmt::format("push on with up to the inserting force: [{}] slides {:.4g} in into [{} {}] "
                   "(its offset {:.4g} less the {:.4g} the hole leaves free on each side) until "
                   "[{}] meets the face too, at {} within {:.4g} (the end's {:.4g} + the first "

@@ -15,6 +15,7 @@
 #include "engine/common/error.h"
 #include "engine/common/units.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/world.h"
 #include "llama_runtime/checker.h"
 #include "planner/feedback/compiler.h"
 #include "tests/e2e/cli_runner.h"
@@ -653,6 +654,23 @@ TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
     const double seated = ContactCenter(r, "PUSH-INTO/PISTON-PIN/PUSH");
     EXPECT_NEAR(std::abs(seated - touch), pin_length - depth, 1e-4) << depth;
     EXPECT_NE(r.program.find("(PUSH-INTO OBJ: [PISTON-PIN]"), std::string::npos);
+    // The last UNGRASP: nothing but the hand holds the piston now, so it is first put down where
+    // it started on the table (over its axis: the grasp is PGSET[1]) and lowered onto it.
+    const Eigen::Vector3d start = spatial::NominalScenePoses(s.scene)
+                                      .X_WP[static_cast<std::size_t>(s.scene.FindPart("PISTON"))]
+                                      .translation();
+    double x = 0, y = 0;
+    std::string lowered_onto;
+    for (const nlohmann::json& op : r.predictions.at("operations"))
+      for (const nlohmann::json& m : op.at("motions")) {
+        if (m.at("label") == "UNGRASP/PISTON/PUT-DOWN/TRAVEL-X") x = m.at("end").get<double>();
+        if (m.at("label") == "UNGRASP/PISTON/PUT-DOWN/TRAVEL-Y") y = m.at("end").get<double>();
+        if (m.at("label") == "UNGRASP/PISTON/PUT-DOWN/LOWER")
+          lowered_onto = m.at("contacts").at(0).at("world").get<std::string>();
+      }
+    EXPECT_NEAR(x, start.x(), 1e-4);
+    EXPECT_NEAR(y, start.y(), 1e-4);
+    EXPECT_EQ(lowered_onto, "TABLE/TOP");
   }
 }
 
