@@ -43,6 +43,11 @@ struct Body {
   bool gravity = true;
   bool may_sleep = true;
   int grips = 0;  // grips holding it (the fingers, as a joint)
+  // Where a free part has stayed since `rest_since` (negative: not watched), for
+  // WorldSettings::rest_distance_in.
+  btTransform rest_anchor = btTransform::getIdentity();
+  double rest_since = -1.0;
+  double moved_at = 0.0;  // kinematic bodies: when last moved
 };
 
 // Bullet scales the rotation of the split impulse (the pass that pushes penetrating bodies apart
@@ -256,9 +261,13 @@ struct PhysicsWorld::Impl {
     ApplyGravity(b);
   }
 
-  // Parts may sleep; box bodies (the hand, the jaws) and kinematic bodies never do.
+  // Parts may sleep, and so may kinematic bodies (a clamped part, the jaws, the hand) when they
+  // have not moved for sleep_after_s: Bullet wakes every dynamic body touching an awake kinematic
+  // one each step, so nothing resting on them could sleep otherwise. Moving one wakes it and its
+  // neighbours (SetPose, SetBoxPose). Dynamic box bodies never sleep.
   void SetActivation(Body& b) {
-    if (b.part >= 0 && b.kind == BodyKind::kDynamic && b.may_sleep) {
+    if ((b.part >= 0 && b.kind == BodyKind::kDynamic && b.may_sleep) ||
+        b.kind == BodyKind::kKinematic) {
       b.rb->forceActivationState(ACTIVE_TAG);
       b.rb->activate(true);
     } else {
@@ -327,6 +336,44 @@ struct PhysicsWorld::Impl {
       s.feature = ClassifyBoxPoint(b.boxes[static_cast<std::size_t>(child)].size / 2, p_S, n_S);
     }
     return s;
+  }
+
+  // A free part that has stayed within rest_distance_in and rest_turn_rad of one pose for
+  // sleep_after_s is put to sleep, however fast the solver still rocks it there
+  // (WorldSettings::rest_distance_in says why). Bullet wakes it as soon as anything awake touches
+  // it, and WakeNeighbours when a kinematic body it touches moves.
+  void PutRestingPartsToSleep() {
+    const double reach = settings.rest_distance_in * kInch;
+    for (auto& owned : bodies) {
+      Body& b = *owned;
+      btRigidBody* rb = b.rb.get();
+      if (b.kind == BodyKind::kKinematic) {
+        if (rb->getActivationState() != ISLAND_SLEEPING &&
+            time - b.moved_at >= settings.sleep_after_s) {
+          rb->setActivationState(ISLAND_SLEEPING);
+          rb->setLinearVelocity(btVector3(0, 0, 0));
+          rb->setAngularVelocity(btVector3(0, 0, 0));
+        }
+        continue;
+      }
+      if (b.part < 0 || b.kind != BodyKind::kDynamic || !b.may_sleep || b.grips > 0 ||
+          rb->getActivationState() == ISLAND_SLEEPING) {
+        b.rest_since = -1.0;
+        continue;
+      }
+      const btTransform& X = rb->getWorldTransform();
+      const btQuaternion turn = b.rest_anchor.getRotation().inverse() * X.getRotation();
+      if (b.rest_since < 0 || (X.getOrigin() - b.rest_anchor.getOrigin()).length() > reach ||
+          turn.getAngle() > settings.rest_turn_rad) {
+        b.rest_anchor = X;
+        b.rest_since = time;
+      } else if (time - b.rest_since >= settings.sleep_after_s) {
+        rb->setActivationState(ISLAND_SLEEPING);
+        rb->setLinearVelocity(btVector3(0, 0, 0));
+        rb->setAngularVelocity(btVector3(0, 0, 0));
+        b.rest_since = -1.0;
+      }
+    }
   }
 
   void CollectContacts() {
@@ -520,8 +567,11 @@ Eigen::Vector3d PhysicsWorld::AngularVelocity(BodyId id) const {
 void PhysicsWorld::SetPose(BodyId id, const RigidTransform& X_TR) {
   Body& b = impl_->body(id);
   const btTransform X_TB = ToBt(X_TR) * b.X_RB;
-  if (b.kind == BodyKind::kKinematic && !(X_TB == b.rb->getWorldTransform()))
+  if (b.kind == BodyKind::kKinematic && !(X_TB == b.rb->getWorldTransform())) {
+    b.rb->activate(true);
+    b.moved_at = impl_->time;
     impl_->WakeNeighbours(b);
+  }
   b.rb->setWorldTransform(X_TB);
   if (b.kind == BodyKind::kDynamic) b.rb->activate(true);
   if (b.kind != BodyKind::kKinematic) {
@@ -587,6 +637,8 @@ void PhysicsWorld::SetBoxPose(BodyId id, int box, const RigidTransform& X_RB) {
   b.tags[static_cast<std::size_t>(box)]->X_BS = X_BS;
   b.compound->updateChildTransform(box, X_BS, true);
   impl_->world.updateSingleAabb(b.rb.get());
+  b.rb->activate(true);
+  b.moved_at = impl_->time;
   impl_->WakeNeighbours(b);
 }
 
@@ -686,8 +738,9 @@ void PhysicsWorld::Step() {
   for (Joint& j : w.joints) {
     if (j.grip) j.grip->AfterStep();
   }
-  w.CollectContacts();
   w.time += w.settings.time_step_s;
+  w.PutRestingPartsToSleep();
+  w.CollectContacts();
   ++w.steps;
 }
 

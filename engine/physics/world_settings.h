@@ -66,6 +66,12 @@ struct WorldSettings {
   double sleep_after_s = 0.25;
   double sleep_speed_in_s = 0.001;  // in/s
   double sleep_turn_rad_s = 0.01;   // rad/s
+  // ... and so do parts that stay within this distance and turn of one pose for sleep_after_s,
+  // whatever their speed: static friction as a real part has it. A piston wedged on a clamped pin
+  // by one boss 0.06 in thick is rocked there by the solver, +-0.001 in at up to 0.2 in/s, and
+  // walks along the pin 0.004 in/s (0.06 in while the rod is fetched); a real one stays put.
+  double rest_distance_in = 0.003;  // 0: off
+  double rest_turn_rad = 0.01;
 };
 
 }  // namespace lama::physics

@@ -178,14 +178,19 @@ TEST(PhysicsWorldTest, APistonHangingOnAPinStaysPut) {
   EXPECT_LT(std::abs(walk.y()), 1e-4);
   // Bullet's split-impulse default (a tenth of the rotation applied) and 30 iterations: it walks
   // (world_settings.h).
+  // Rest-sleep is off (rest_distance_in 0) to see the solver alone.
   WorldSettings bullet_defaults;
   bullet_defaults.split_impulse_turn_erp = 0.1;
   bullet_defaults.solver_iterations = 30;
+  bullet_defaults.rest_distance_in = 0.0;
   EXPECT_GT(std::abs(PistonWalkOnThePin(thick, bullet_defaults).x()), 0.005);
-  // The shipped bosses, 0.06 in thick, tilt it 0.016 rad: it still creeps, about 0.004 in/s
-  // (docs/physics.md, Limits); this bounds it.
+  // The shipped bosses, 0.06 in thick, tilt it 0.016 rad: the solver alone rocks it and it creeps,
+  // about 0.004 in/s; it rests within rest_distance_in, so it sleeps where it settled and stays.
   const SceneModel shipped = LoadScene(dir + "/enya15_parts.yaml");
-  EXPECT_LT(std::abs(PistonWalkOnThePin(shipped, WorldSettings{}).x()), 0.012);
+  WorldSettings no_rest;
+  no_rest.rest_distance_in = 0.0;
+  EXPECT_GT(std::abs(PistonWalkOnThePin(shipped, no_rest).x()), 0.004);
+  EXPECT_LT(std::abs(PistonWalkOnThePin(shipped, WorldSettings{}).x()), 1e-6);
 }
 
 TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
