@@ -119,6 +119,7 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
       pm.source.line = static_cast<int>(r.Number(m, path, "program_line"));
       pm.source.col = 0;
       if (m.contains("label")) pm.step = r.String(m, path, "label");
+      pm.must_contact = r.Bool(m, path, "must_contact", true);
       if (m.contains("expected_termination")) {
         // One termination, or alternatives separated by '|' ("POSITION|TIME").
         const std::string t = r.String(m, path, "expected_termination");

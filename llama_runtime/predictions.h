@@ -40,6 +40,9 @@ struct PredictedMotion {
   // contact ends it; both when a contact is possible but not certain).
   std::vector<Termination> expected;
   std::vector<PredictedContact> contacts;
+  // Whether a desired contact must happen; when not (a push that ends by position and may touch
+  // on the way), an unobserved desired contact is not missed.
+  bool must_contact = true;
 };
 
 struct Predictions {

@@ -101,7 +101,7 @@ ValidationReport Validate(const Predictions& predictions,
     if (pm != nullptr) {
       for (std::size_t k = 0; k < pm->contacts.size(); ++k) {
         const PredictedContact& p = pm->contacts[k];
-        if (used[k] || !p.desired || repeated) continue;
+        if (used[k] || !p.desired || repeated || !pm->must_contact) continue;
         // Ambiguous desired contacts are alternatives (Fig 5.13: the readings cannot tell them
         // apart): one of them observed is enough.
         bool alternative_seen = false;

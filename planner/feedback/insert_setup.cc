@@ -165,4 +165,51 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   return s;
 }
 
+std::optional<SlidingResistance> HangingResistance(const Scenario& scenario, int part,
+                                                   const CylinderFeature& pin) {
+  const SceneModel& scene = scenario.scene;
+  if (part < 0 || part == pin.part) return std::nullopt;
+  const Placement* pl = scene.PlacementOf(part);
+  if (pl == nullptr || pl->frame != PlacementFrame::kTable) return std::nullopt;
+  const Eigen::Vector3d a = pin.X_WC.rotation().col(2);
+  if (std::abs(a.z()) > 1e-6) return std::nullopt;
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(scene);
+  const RigidTransform& X_WP = poses.X_WP[static_cast<std::size_t>(part)];
+  const Part& p = scene.part(part);
+  const Eigen::Vector3d c0 = pin.X_WC.translation();
+  for (const Component& comp : p.components) {
+    if (comp.primitive.type != PrimitiveType::kCylinderHole) continue;
+    const RigidTransform X_WH = X_WP * comp.X_PC;
+    const Eigen::Vector3d h = X_WH.rotation().col(2);
+    const Eigen::Vector3d off = X_WH.translation() - c0;
+    const double gap = comp.primitive.radius - pin.radius;
+    if (gap < 0 || std::abs(std::abs(h.dot(a)) - 1) > 1e-6 ||
+        (off - off.dot(a) * a).norm() > gap + 1e-6)
+      continue;
+    // The length the pin fills of the hole, along a.
+    const double s = off.dot(a);
+    const double lo = std::max(-0.5 * pin.length, s - 0.5 * comp.primitive.length);
+    const double hi = std::min(0.5 * pin.length, s + 0.5 * comp.primitive.length);
+    const double t = hi - lo;
+    if (t <= 0) continue;
+    const MassProperties mp = scene.PartMass(part);
+    const double d = std::abs((X_WP * mp.com_P - c0).dot(a) - 0.5 * (lo + hi));
+    const std::string& mat = comp.material.empty() ? p.material : comp.material;
+    const Part& pp = scene.part(pin.part);
+    const std::string& pin_mat = pp.component(pin.component).material.empty()
+                                     ? pp.material
+                                     : pp.component(pin.component).material;
+    const double mu = scene.Friction(mat, pin_mat);
+    const double w = mp.mass_kg * 9.80665;  // N
+    SlidingResistance r;
+    r.force_n = mu * w * (1 + 2 * d / t);
+    r.explanation = fmt::format(
+        "[{}] hangs on [{}] by its {} and nothing else holds it: it slides along under mu W "
+        "(1 + 2 d / t) = {:.3g} x {:.3g} N x (1 + 2 x {:.4g} / {:.4g}) = {:.3g} N",
+        p.name, pin.part_name, comp.name, mu, w, d, t, r.force_n);
+    return r;
+  }
+  return std::nullopt;
+}
+
 }  // namespace lama::feedback

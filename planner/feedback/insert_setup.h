@@ -12,6 +12,7 @@
 // center relative to the fixed one's mating face: the numbers of the generated program then read
 // as distances between the two features.
 
+#include <optional>
 #include <string>
 
 #include "engine/geometry/rigid_transform.h"
@@ -76,5 +77,17 @@ struct InsertSetup {
 // (placed in HAND). Bad references are InputErrors at their location.
 InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
                           const sexpr::Node& hole_ref);
+
+// How hard `part` resists a push along `pin`'s axis when it hangs on that horizontal pin by one of
+// its holes and nothing else holds it (not in the vise, not in the hand): friction on the pin
+// only. Its weight W, off by d along the axis from the middle of the length t the pin fills of the
+// hole, tilts it by the clearance onto two edge contacts, pressed W d / t each beside W / 2: it
+// slides under mu W (1 + 2 d / t). nullopt when the part does not hang on the pin that way.
+struct SlidingResistance {
+  double force_n = 0.0;
+  std::string explanation;
+};
+std::optional<SlidingResistance> HangingResistance(const Scenario& scenario, int part,
+                                                   const CylinderFeature& pin);
 
 }  // namespace lama::feedback

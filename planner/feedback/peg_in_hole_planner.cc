@@ -980,6 +980,25 @@ class Planner {
           Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi), E));
       m.must_contact = true;
       m.expected_termination = "FORCE";
+      // A stop on a part that only hangs on the fixed peg gives way before the guard's force:
+      // the push then ends by position, where FITS-IN holds whether it touched or not.
+      const int other = scenario_.scene.FindPart(stop.world.part);
+      const std::optional<SlidingResistance> slides = HangingResistance(scenario_, other, Fixed());
+      const double guard = scenario_.robot.Parameter("inserting-force").value_or(0.0);
+      if (slides && slides->force_n < guard) {
+        if (!fits.Contains(m.end))
+          throw InfeasibleError(fmt::format(
+              "{}: {}: {}, less than the inserting force {:.3g} N, and the push's end {} is "
+              "outside FITS-IN's [{}, {}]",
+              e.step->loc.ToString(), e.Label(), slides->explanation, guard, Num(m.end),
+              Num(fits.lo), Num(fits.hi)));
+        m.must_contact = false;
+        m.expected_termination = "POSITION";
+        m.explain.push_back(fmt::format(
+            "{}, less than the inserting force {:.3g} N: {} may push it along, so the push ends "
+            "by position at {} (FITS-IN holds there), touching or not",
+            slides->explanation, guard, stop.moving.ToString(), Num(m.end)));
+      }
     } else {
       m.end = fits.lo + E;
       m.expected_termination = "POSITION";

@@ -967,20 +967,41 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   const std::string end_feature = s * pin.X_WC.rotation().col(2).dot(a) > 0 ? "TOP" : "BOTTOM";
   const FeatureName face{"VISE", "*", "FRONT"};
   const double touch_end = touch + toward * (u_end + 2 * res);
-  out.motions.push_back(GuardedMove(
-      step, label + "/TOUCH", axis, h0, touch_end, "detect-contact",
-      DesiredContact(FeatureName{pin.part_name, pin.component_name, end_feature}, face, touch,
-                     u_end),
-      policy,
-      fmt::format("towards the jaws until [{}]'s end meets their face, at {} within {:.4g} (its "
-                  "uncertainty along the push); the motion goes {:.4g} past it",
-                  pp.name, Num(touch), u_end, u_end + 2 * res)));
+  // The peg lies free in the clearance of the hole, pressed on it by its weight alone: when that
+  // friction is below the contact threshold the hand cannot feel its end meet the face (it just
+  // slides in), and the push starts from the standoff.
+  const Part& hp = state->scene.part(hole.part);
+  const Component& hc = hp.component(hole.component);
+  const Component& pc = pp.component(pin.component);
+  const double mu = state->scene.Friction(hc.material.empty() ? hp.material : hc.material,
+                                          pc.material.empty() ? pp.material : pc.material);
+  const double peg_slides_n = mu * state->scene.PartMass(peg).mass_kg * 9.80665;
+  const double felt_n = robot.Parameter("detect-contact").value_or(0.0);
+  const bool felt = peg_slides_n >= felt_n;
+  double push_from = h0;
+  if (felt) {
+    out.motions.push_back(GuardedMove(
+        step, label + "/TOUCH", axis, h0, touch_end, "detect-contact",
+        DesiredContact(FeatureName{pin.part_name, pin.component_name, end_feature}, face, touch,
+                       u_end),
+        policy,
+        fmt::format("towards the jaws until [{}]'s end meets their face, at {} within {:.4g} (its "
+                    "uncertainty along the push); the motion goes {:.4g} past it",
+                    pp.name, Num(touch), u_end, u_end + 2 * res)));
+    push_from = touch;
+  } else {
+    out.notes.push_back(fmt::format(
+        "No touch first: [{}] slides in [{} {}] under mu W = {:.3g} x {:.3g} N = {:.3g} N, less "
+        "than the contact threshold {:.3g} N, so its end meeting the face cannot be felt.",
+        pp.name, hole.part_name, hole.component_name, mu,
+        state->scene.PartMass(peg).mass_kg * 9.80665, peg_slides_n, felt_n));
+  }
   // Pushed on, the peg slides into the hole until the held part's side meets the face as well:
   // the peg's end is then flush with the hole's mouth.
   const double seated = touch + toward * d;
   const double push_end = seated + toward * (u_end + u_depth + 2 * res);
   out.motions.push_back(GuardedMove(
-      step, label + "/PUSH", axis, touch, push_end, "inserting-force",
+      step, label + "/PUSH", axis, push_from, push_end, "inserting-force",
       DesiredContact(FeatureName{hole.part_name, "*", "*"}, face, seated, u_end + u_depth), policy,
       fmt::format("push on with up to the inserting force: [{}] slides {:.4g} in into [{} {}] "
                   "(its offset {:.4g} less the {:.4g} the hole leaves free on each side) until "

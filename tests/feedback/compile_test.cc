@@ -633,11 +633,12 @@ double ContactCenter(const CompileResult& r, const std::string& label) {
 // Fig 1.8 whole: the pin into the vise, the piston partly onto it, the rod onto its tip inside the
 // piston, the piston with both out of the vise, the pin pushed home against the closed jaws. The
 // push goes as far as the pin sticks out of the piston: its length less the partial insertion's
-// depth, a number that follows the plan's PARTLY.
+// depth (from a standoff the same for both), a number that follows the plan's PARTLY.
 TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
   const Scenario s = LoadScenario(Src("scenarios/piston_assembly.yaml"));
   const double pin_length =
       s.scene.part(s.scene.FindPart("PISTON-PIN")).component(0).primitive.length;
+  std::vector<double> pushes;  // from the standoff to the piston's face, per depth
   for (const double depth : {0.25, 0.27}) {
     std::string path = Src("scenarios/piston_assembly.yaml");
     if (depth != 0.25) {
@@ -650,9 +651,30 @@ TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
     }
     const CompileResult r = CompileFile(path);
     ASSERT_EQ(r.predictions.at("operations").size(), 15u) << depth;  // two INSERTs: approach + do
-    const double touch = ContactCenter(r, "PUSH-INTO/PISTON-PIN/TOUCH");
-    const double seated = ContactCenter(r, "PUSH-INTO/PISTON-PIN/PUSH");
-    EXPECT_NEAR(std::abs(seated - touch), pin_length - depth, 1e-4) << depth;
+    // The pin lies free in the piston's bosses: its end meeting the jaws cannot be felt (its
+    // friction, mu W, is far below the contact threshold), so there is no TOUCH and the push goes
+    // from the standoff until the piston meets the face.
+    const nlohmann::json* push = nullptr;
+    bool touch = false;
+    for (const nlohmann::json& op : r.predictions.at("operations"))
+      for (const nlohmann::json& m : op.at("motions")) {
+        if (m.at("label") == "PUSH-INTO/PISTON-PIN/PUSH") push = &m;
+        touch = touch || m.at("label") == "PUSH-INTO/PISTON-PIN/TOUCH";
+      }
+    ASSERT_NE(push, nullptr);
+    EXPECT_FALSE(touch);
+    pushes.push_back(
+        std::abs(ContactCenter(r, "PUSH-INTO/PISTON-PIN/PUSH") - push->at("start").get<double>()));
+    EXPECT_GT(pushes.back(), pin_length - depth) << depth;
+    // The rod's last push would end on the piston's boss, but the piston only hangs on the pin and
+    // gives way long before the inserting force: it ends by position.
+    for (const nlohmann::json& op : r.predictions.at("operations"))
+      for (const nlohmann::json& m : op.at("motions"))
+        if (m.at("label") == "INSERT/DO/PEG-IN-HOLE/INSERT/PUSH-INTO/PUSH" &&
+            m.at("plan_step").at("form").get<std::string>().find("ROD") != std::string::npos) {
+          EXPECT_FALSE(m.at("must_contact").get<bool>());
+          EXPECT_EQ(m.at("expected_termination"), "POSITION");
+        }
     EXPECT_NE(r.program.find("(PUSH-INTO OBJ: [PISTON-PIN]"), std::string::npos);
     // The last UNGRASP: nothing but the hand holds the piston now, so it is first put down where
     // it started on the table (over its axis: the grasp is PGSET[1]) and lowered onto it.
@@ -672,6 +694,9 @@ TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
     EXPECT_NEAR(y, start.y(), 1e-4);
     EXPECT_EQ(lowered_onto, "TABLE/TOP");
   }
+  // The same standoff both times: the push is longer by what the shallower partial insertion left.
+  ASSERT_EQ(pushes.size(), 2u);
+  EXPECT_NEAR(pushes[0] - pushes[1], 0.27 - 0.25, 1e-4);
 }
 
 // The rod's DROP-INTO inside the piston's cavity: the V.4 midpoint of the legal shifts would put
