@@ -18,6 +18,7 @@
 #include "engine/spatial/world.h"
 #include "llama_runtime/checker.h"
 #include "planner/feedback/compiler.h"
+#include "planner/feedback/insert_setup.h"
 #include "tests/e2e/cli_runner.h"
 
 namespace lama::feedback {
@@ -702,6 +703,53 @@ TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
 // The rod's DROP-INTO inside the piston's cavity: the V.4 midpoint of the legal shifts would put
 // the rod's bar and small end against the cavity's wall; the shift stops short of where that may
 // begin (V.2: the range of starts that avoids accidental contacts), and touches nothing.
+// A part that only hangs on a horizontal pin by one of its holes gives way to a push along the pin
+// under its wedged friction, mu W (1 + 2 d / t): the deeper the pin is in, the longer t, the
+// smaller d and the less it takes. Off the pin's axis, or in the vise, it does not hang on it.
+TEST(FeedbackPickPlaceTest, APartHangingOnThePinSlidesUnderItsWedgedFriction) {
+  Scenario s = LoadScenario(Src("scenarios/piston_on_pin.yaml"));
+  const int pin = s.scene.FindPart("PISTON-PIN");
+  const int piston = s.scene.FindPart("PISTON");
+  const Part& pp = s.scene.part(piston);
+  const Component& hole = pp.component(pp.FindComponent("PIN-HOLE"));
+  const Component& pc = s.scene.part(pin).component(0);
+  CylinderFeature f;
+  f.part = pin;
+  f.component = 0;
+  f.part_name = "PISTON-PIN";
+  f.component_name = pc.name;
+  f.radius = pc.primitive.radius;
+  f.length = pc.primitive.length;
+  const Eigen::Matrix3d along_x =
+      Eigen::AngleAxisd(0.5 * kPi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  f.X_WC = RigidTransform(along_x, Eigen::Vector3d(0, 0, 1));  // its tip at x = length / 2
+  Placement* pl = nullptr;
+  for (Placement& p : s.scene.placements)
+    if (p.part == piston) pl = &p;
+  ASSERT_NE(pl, nullptr);
+  // The piston crown down, its hole on the pin `depth` from the tip, `dy` off its axis.
+  auto hang = [&](double depth, double dy, PlacementFrame frame) {
+    const Eigen::Matrix3d crown_down =
+        Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Vector3d hole_T(0.5 * f.length - depth + 0.5 * hole.primitive.length, dy, 1.0);
+    pl->frame = frame;
+    pl->X_FP = RigidTransform(crown_down, hole_T - crown_down * hole.X_PC.translation());
+    return HangingResistance(s, piston, f);
+  };
+  const std::optional<SlidingResistance> at25 = hang(0.25, 0.0, PlacementFrame::kTable);
+  const std::optional<SlidingResistance> at27 = hang(0.27, 0.0, PlacementFrame::kTable);
+  ASSERT_TRUE(at25.has_value());
+  ASSERT_TRUE(at27.has_value());
+  const double mu_w = s.scene.Friction(pp.material, s.scene.part(pin).material) *
+                      s.scene.PartMass(piston).mass_kg * 9.80665;
+  EXPECT_GT(at25->force_n, 2.0 * mu_w);  // wedged: the COM is off the short fit
+  EXPECT_LT(at25->force_n, mu_w * (1 + 2 * (0.5 * hole.primitive.length) / 0.25));
+  EXPECT_LT(at27->force_n, at25->force_n);
+  EXPECT_LT(at25->force_n, s.robot.Parameter("inserting-force").value());
+  EXPECT_FALSE(hang(0.25, 0.01, PlacementFrame::kTable).has_value());
+  EXPECT_FALSE(hang(0.25, 0.0, PlacementFrame::kVise).has_value());
+}
+
 TEST(FeedbackPickPlaceTest, TheRodsShiftStaysClearOfTheCavity) {
   const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
   ASSERT_EQ(r.operations.size(), 2u);
