@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "engine/common/error.h"
+#include "engine/common/units.h"
 #include "robots/simulated_little_robot.h"
 
 namespace lama {
@@ -452,7 +453,7 @@ CheckResult CheckForceReading(const Scenario& rod_on_pin, const PhysicsCheckOpti
   const double want = -push;
   // The block carries the hand's push and the held part's weight.
   const int held = robot->Grip().part;
-  const double weight = robot->scene().PartMass(held).mass_kg * 9.80665;
+  const double weight = robot->scene().PartMass(held).mass_kg * kStandardGravity;
   const double read_error = std::abs(read - want) / push;
   const double true_error = std::abs(truth - (want - weight)) / push;
   r.pass = read_error <= 0.05 && true_error <= 0.05;

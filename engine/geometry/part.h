@@ -63,6 +63,10 @@ class Part {
   const Component& component(int index) const {
     return components.at(static_cast<std::size_t>(index));
   }
+  // The component's material, or the part's when it names none.
+  const std::string& MaterialOf(const Component& c) const {
+    return c.material.empty() ? material : c.material;
+  }
 
   // Recomputes X_PC for every component from X_parent_C (components are parent-first).
   void UpdatePoses();
@@ -96,12 +100,12 @@ MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
   MassProperties total;
   for (std::size_t i = 0; i < components.size(); ++i) {
     const Component& c = components[i];
-    const std::string& mat = c.material.empty() ? material : c.material;
+    const std::string& mat = MaterialOf(c);
     // A hole removes its host's material.
     std::string removed = mat;
     if (c.primitive.is_hole() && c.parent >= 0) {
       const Component& host = component(c.parent);
-      removed = host.material.empty() ? material : host.material;
+      removed = MaterialOf(host);
     }
     const double density = density_g_cm3(c.primitive.is_hole() ? removed : mat);
     AccumulateMass(PrimitiveMass(c.primitive, density), c.X_PC, c.primitive.is_hole() ? -1 : 1,

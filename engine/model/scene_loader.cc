@@ -680,9 +680,7 @@ void FinishScene(SceneBuilder* b) {
     double solids_kg = 0.0;  // without the holes
     for (const Component& c : p.components) {
       if (!c.primitive.is_hole())
-        solids_kg +=
-            PrimitiveMass(c.primitive, s.Density(c.material.empty() ? p.material : c.material))
-                .mass_kg;
+        solids_kg += PrimitiveMass(c.primitive, s.Density(p.MaterialOf(c))).mass_kg;
     }
     // Overlapping holes are integrated on a grid (HoleOverlapCorrection: the piston to 0.1 %, but
     // a cell's width at each edge where holes meet): a part left with less than 1 % of its solids'

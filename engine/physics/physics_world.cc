@@ -342,6 +342,12 @@ struct PhysicsWorld::Impl {
   // sleep_after_s is put to sleep, however fast the solver still rocks it there
   // (WorldSettings::rest_distance_in says why). Bullet wakes it as soon as anything awake touches
   // it, and WakeNeighbours when a kinematic body it touches moves.
+  static void Sleep(btRigidBody* rb) {
+    rb->setActivationState(ISLAND_SLEEPING);
+    rb->setLinearVelocity(btVector3(0, 0, 0));
+    rb->setAngularVelocity(btVector3(0, 0, 0));
+  }
+
   void PutRestingPartsToSleep() {
     const double reach = settings.rest_distance_in * kInch;
     for (auto& owned : bodies) {
@@ -349,11 +355,8 @@ struct PhysicsWorld::Impl {
       btRigidBody* rb = b.rb.get();
       if (b.kind == BodyKind::kKinematic) {
         if (rb->getActivationState() != ISLAND_SLEEPING &&
-            time - b.moved_at >= settings.sleep_after_s) {
-          rb->setActivationState(ISLAND_SLEEPING);
-          rb->setLinearVelocity(btVector3(0, 0, 0));
-          rb->setAngularVelocity(btVector3(0, 0, 0));
-        }
+            time - b.moved_at >= settings.sleep_after_s)
+          Sleep(rb);
         continue;
       }
       if (b.part < 0 || b.kind != BodyKind::kDynamic || !b.may_sleep || b.grips > 0 ||
@@ -368,9 +371,7 @@ struct PhysicsWorld::Impl {
         b.rest_anchor = X;
         b.rest_since = time;
       } else if (time - b.rest_since >= settings.sleep_after_s) {
-        rb->setActivationState(ISLAND_SLEEPING);
-        rb->setLinearVelocity(btVector3(0, 0, 0));
-        rb->setAngularVelocity(btVector3(0, 0, 0));
+        Sleep(rb);
         b.rest_since = -1.0;
       }
     }
@@ -467,7 +468,7 @@ BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
   const double margin = w.settings.margin_in;
   for (CollisionPiece& piece : pieces) {
     const Component& comp = part.component(piece.component);
-    const int material = w.MaterialIndex(comp.material.empty() ? part.material : comp.material);
+    const int material = w.MaterialIndex(part.MaterialOf(comp));
     const btTransform X_BC = ToBt(X_BP * piece.X_PC);
     std::vector<btVector3> normals;
     std::vector<double> offsets;
@@ -597,6 +598,7 @@ void PhysicsWorld::SetKind(BodyId id, BodyKind kind) {
   b.rb->setInterpolationWorldTransform(b.rb->getWorldTransform());
   w.ApplyMass(b);
   w.world.addRigidBody(b.rb.get());
+  b.moved_at = w.time;
   w.SetActivation(b);
   w.ApplyGravity(b);
   w.WakeNeighbours(b);

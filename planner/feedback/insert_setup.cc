@@ -194,13 +194,10 @@ std::optional<SlidingResistance> HangingResistance(const Scenario& scenario, int
     if (t <= 0) continue;
     const MassProperties mp = scene.PartMass(part);
     const double d = std::abs((X_WP * mp.com_P - c0).dot(a) - 0.5 * (lo + hi));
-    const std::string& mat = comp.material.empty() ? p.material : comp.material;
     const Part& pp = scene.part(pin.part);
-    const std::string& pin_mat = pp.component(pin.component).material.empty()
-                                     ? pp.material
-                                     : pp.component(pin.component).material;
-    const double mu = scene.Friction(mat, pin_mat);
-    const double w = mp.mass_kg * 9.80665;  // N
+    const double mu =
+        scene.Friction(p.MaterialOf(comp), pp.MaterialOf(pp.component(pin.component)));
+    const double w = mp.mass_kg * kStandardGravity;  // N
     SlidingResistance r;
     r.force_n = mu * w * (1 + 2 * d / t);
     r.explanation = fmt::format(

@@ -269,15 +269,15 @@ void PlanState::SetHand(const RigidTransform& X_WH, double opening) {
 
 std::vector<int> PlanState::Joined(int part) const {
   std::vector<int> out;
-  std::vector<int> todo = {part};
-  while (!todo.empty()) {
-    const int p = todo.back();
-    todo.pop_back();
+  std::vector<int> frontier = {part};
+  while (!frontier.empty()) {
+    const int p = frontier.back();
+    frontier.pop_back();
     for (const auto& [a, b] : fits) {
       for (const int q : {a == p ? b : -1, b == p ? a : -1}) {
         if (q < 0 || q == part || std::find(out.begin(), out.end(), q) != out.end()) continue;
         out.push_back(q);
-        todo.push_back(q);
+        frontier.push_back(q);
       }
     }
   }
@@ -971,11 +971,10 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   // friction is below the contact threshold the hand cannot feel its end meet the face (it just
   // slides in), and the push starts from the standoff.
   const Part& hp = state->scene.part(hole.part);
-  const Component& hc = hp.component(hole.component);
-  const Component& pc = pp.component(pin.component);
-  const double mu = state->scene.Friction(hc.material.empty() ? hp.material : hc.material,
-                                          pc.material.empty() ? pp.material : pc.material);
-  const double peg_slides_n = mu * state->scene.PartMass(peg).mass_kg * 9.80665;
+  const double mu = state->scene.Friction(hp.MaterialOf(hp.component(hole.component)),
+                                          pp.MaterialOf(pp.component(pin.component)));
+  const double peg_weight_n = state->scene.PartMass(peg).mass_kg * kStandardGravity;
+  const double peg_slides_n = mu * peg_weight_n;
   const double felt_n = robot.Parameter("detect-contact").value_or(0.0);
   const bool felt = peg_slides_n >= felt_n;
   double push_from = h0;
@@ -993,8 +992,7 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
     out.notes.push_back(fmt::format(
         "No touch first: [{}] slides in [{} {}] under mu W = {:.3g} x {:.3g} N = {:.3g} N, less "
         "than the contact threshold {:.3g} N, so its end meeting the face cannot be felt.",
-        pp.name, hole.part_name, hole.component_name, mu,
-        state->scene.PartMass(peg).mass_kg * 9.80665, peg_slides_n, felt_n));
+        pp.name, hole.part_name, hole.component_name, mu, peg_weight_n, peg_slides_n, felt_n));
   }
   // Pushed on, the peg slides into the hole until the held part's side meets the face as well:
   // the peg's end is then flush with the hole's mouth.
