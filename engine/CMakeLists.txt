@@ -20,6 +20,7 @@ lama_library(lama_goal SOURCES constraints/goal.cc DEPS lama_model fmt::fmt)
 lama_library(lama_physics
   SOURCES physics/convex_polyhedron.cc physics/part_pieces.cc physics/collision_hooks.cc
           physics/cylinder_face_collision.cc physics/grip_constraint.cc physics/grown_shapes.cc
+          physics/chamfered_cylinder_shape.cc
           physics/physics_world.cc
   DEPS lama_model
   PRIVATE_DEPS PkgConfig::BULLET64)

@@ -46,13 +46,26 @@ Primitive Primitive::Cylinder(double radius, double length, bool hole, int sides
   return p;
 }
 
+namespace {
+
+// The volume a chamfer takes off one end: the ring between the cylinder and the cone frustum from
+// radius r at c from the end to r - c at the end.
+double ChamferRingVolume(const Primitive& p) {
+  const double r = p.radius;
+  const double c = p.chamfer;
+  if (c <= 0) return 0.0;
+  return kPi * c * r * r - kPi * (r * r * r - (r - c) * (r - c) * (r - c)) / 3;
+}
+
+}  // namespace
+
 Eigen::Vector3d Primitive::HalfExtents() const {
   if (is_cylindrical()) return {radius, radius, length / 2};
   return size / 2;
 }
 
 double Primitive::Volume() const {
-  if (is_cylindrical()) return kPi * radius * radius * length;
+  if (is_cylindrical()) return kPi * radius * radius * length - 2 * ChamferRingVolume(*this);
   return size.x() * size.y() * size.z();
 }
 
@@ -110,7 +123,11 @@ std::vector<Plane> Primitive::FacePlanes() const {
 bool Primitive::ContainsPoint(const Eigen::Vector3d& p, double tolerance) const {
   const Eigen::Vector3d h = HalfExtents();
   if (is_cylindrical()) {
-    return std::abs(p.z()) <= h.z() + tolerance && std::hypot(p.x(), p.y()) <= radius + tolerance;
+    const double rho = std::hypot(p.x(), p.y());
+    if (chamfer > 0 &&
+        rho + std::abs(p.z()) > radius + h.z() - chamfer + tolerance * std::sqrt(2.0))
+      return false;
+    return std::abs(p.z()) <= h.z() + tolerance && rho <= radius + tolerance;
   }
   return (p.cwiseAbs() - h).maxCoeff() <= tolerance;
 }
@@ -127,6 +144,10 @@ std::string Primitive::Validate() const {
     if (bad(radius)) return "radius must be a positive finite length, got " + describe(radius);
     if (bad(length)) return "length must be a positive finite length, got " + describe(length);
     if (sides < 3 || sides > 4096) return "sides must be between 3 and 4096";
+    if (!std::isfinite(chamfer) || chamfer < 0) return "chamfer must be a length of 0 or more";
+    if (chamfer > 0 && type != PrimitiveType::kCylinder) return "only a cylinder takes a chamfer";
+    if (chamfer >= radius) return "chamfer must be less than the radius";
+    if (2 * chamfer >= length) return "chamfer must be less than half the length";
     return {};
   }
   const char* names[] = {"x", "y", "z"};

@@ -45,6 +45,11 @@ struct Primitive {
   double radius = 0.0;                             // cylinder types (in)
   double length = 0.0;                             // cylinder types, along z (in)
   int sides = 8;  // cylinder types: n-gon used for spatial modeling
+  // kCylinder: a 45-degree chamfer on both ends, this long along the axis and the radius (in); 0
+  // for sharp ends. The end faces shrink to radius - chamfer. The spatial model and the
+  // constraints keep the enclosing cylinder (conservative for collisions); the mass and the physics
+  // see the chamfer.
+  double chamfer = 0.0;
 
   static Primitive Cuboid(double x, double y, double z, bool hole = false);
   static Primitive Cylinder(double radius, double length, bool hole = false, int sides = 8);
@@ -54,7 +59,8 @@ struct Primitive {
 
   // Half extents of the exact solid's bounding box in C.
   Eigen::Vector3d HalfExtents() const;
-  // Exact volume (pi r^2 l for cylinders), in cubic inches; positive for holes too.
+  // Exact volume (pi r^2 l for cylinders, less the chamfers), in cubic inches; positive for holes
+  // too.
   double Volume() const;
   // Vertices of the polyhedral model (8 for cuboids, 2n for cylinders) in C.
   std::vector<Eigen::Vector3d> Vertices() const;

@@ -426,6 +426,8 @@ std::string SaveSceneYaml(const SceneModel& scene) {
         out << YAML::Key << "radius" << YAML::Value << Num(c.primitive.radius);
         out << YAML::Key << "length" << YAML::Value << Num(c.primitive.length);
         out << YAML::Key << "sides" << YAML::Value << c.primitive.sides;
+        if (c.primitive.chamfer > 0)
+          out << YAML::Key << "chamfer" << YAML::Value << Num(c.primitive.chamfer);
       } else {
         out << YAML::Key << "size" << YAML::Value;
         EmitVector(out, c.primitive.size);

@@ -168,8 +168,8 @@ void CheckHoleFitsHost(const Document& doc, const YAML::Node& where, const Compo
 
 Component ParseComponentShape(const Document& doc, const YAML::Node& node) {
   yaml::CheckKeys(doc, node, "component",
-                  {"name", "aliases", "type", "size", "radius", "length", "sides", "material",
-                   "link", "constraints", "note"});
+                  {"name", "aliases", "type", "size", "radius", "length", "sides", "chamfer",
+                   "material", "link", "constraints", "note"});
   Component c;
   c.loc = doc.Where(node);
   c.name = yaml::GetName(doc, yaml::Required(doc, node, "name", "component"), "component name");
@@ -196,8 +196,22 @@ Component ParseComponentShape(const Document& doc, const YAML::Node& node) {
     if (YAML::Node s = node["sides"]) {
       c.primitive.sides = yaml::GetInt(doc, s, "sides of " + c.name, 3, 4096);
     }
+    if (YAML::Node ch = node["chamfer"]) {
+      if (c.primitive.type != PrimitiveType::kCylinder)
+        doc.Fail(ch, "chamfer is for solid cylinders; " + c.name + " is a " + type_name);
+      c.primitive.chamfer = yaml::GetLength(doc, ch, "chamfer of " + c.name);
+      if (!(c.primitive.chamfer >= 0))
+        doc.Fail(ch, "chamfer of " + c.name + ": expected a length of 0 or more, got " +
+                         G(c.primitive.chamfer));
+      if (c.primitive.chamfer >= c.primitive.radius)
+        doc.Fail(ch, "chamfer of " + c.name + ": expected less than the radius " +
+                         G(c.primitive.radius) + ", got " + G(c.primitive.chamfer));
+      if (2 * c.primitive.chamfer >= c.primitive.length)
+        doc.Fail(ch, "chamfer of " + c.name + ": expected less than half the length " +
+                         G(c.primitive.length / 2) + ", got " + G(c.primitive.chamfer));
+    }
   } else {
-    for (const char* bad : {"radius", "length", "sides"}) {
+    for (const char* bad : {"radius", "length", "sides", "chamfer"}) {
       if (node[bad])
         doc.Fail(node[bad],
                  std::string(bad) + " is for cylinders; a " + type_name + " takes size: [x, y, z]");

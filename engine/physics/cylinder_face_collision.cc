@@ -10,6 +10,7 @@
 #include <new>
 
 #include "engine/physics/bullet_convert.h"
+#include "engine/physics/chamfered_cylinder_shape.h"
 #include "engine/physics/shape_tag.h"
 
 namespace lama::physics {
@@ -76,11 +77,22 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
   const CollisionPiece& piece = *tag->piece;
   if (!cs.exact_enabled || piece.hole_faces.empty()) return false;
 
-  const btCylinderShape* cyl =
-      static_cast<const btCylinderShape*>(cylinder_wrap->getCollisionShape());
-  const int up = cyl->getUpAxis();
-  const double h = cyl->getHalfExtentsWithMargin()[up];
-  const double r = cyl->getRadius();
+  // The pin: a Bullet cylinder, or a chamfered one (chamfered_cylinder_shape.h) whose side - the
+  // generator's extent - ends c short of each end.
+  const btCollisionShape* pin_shape = cylinder_wrap->getCollisionShape();
+  int up = 2;
+  double h = 0.0;
+  double r = 0.0;
+  if (pin_shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
+    const btCylinderShape* cyl = static_cast<const btCylinderShape*>(pin_shape);
+    up = cyl->getUpAxis();
+    h = cyl->getHalfExtentsWithMargin()[up];
+    r = cyl->getRadius();
+  } else {
+    const ChamferedCylinderShapeZ* cyl = static_cast<const ChamferedCylinderShapeZ*>(pin_shape);
+    h = cyl->half_length() - cyl->chamfer();
+    r = cyl->radius();
+  }
   const btTransform& X_WC =
       piece_wrap->getWorldTransform();  // the piece's frame is its component's
   const btTransform X_CY = X_WC.inverseTimes(cylinder_wrap->getWorldTransform());
@@ -164,10 +176,15 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
       continue;
     }
     if (!axis_inside(t0) || !axis_inside(t1)) return false;
-    // Where the generator leaves the face across a mouth, the pin must not reach past the face
-    // there: otherwise its tip is on the rim, a case for GJK.
-    if (t0 > l0 && gap_at(t0) < -cs.exact_edge_tolerance) return false;
-    if (t1 < l1 && gap_at(t1) < -cs.exact_edge_tolerance) return false;
+    // Where the generator leaves the face across a mouth while reaching past the face, the pin
+    // presses on the mouth's edge. With its end well beyond the mouth that is its side on the edge
+    // (a pin tilted in the hole, as in a two-point wedge): the generator's point at the mouth is
+    // the deepest, and the face's normal is the contact's, so it stays exact. GJK there gave
+    // normals along the pin for a pin drooping in a boss (measured on the piston's last push).
+    // With its end near the mouth, its end's rim may be on the rim: a case for GJK.
+    const double end_clear = 2.0 * r * std::abs(ua) + 10.0 * cs.exact_edge_tolerance;
+    if (t0 > l0 && gap_at(t0) < -cs.exact_edge_tolerance && t0 - l0 < end_clear) return false;
+    if (t1 < l1 && gap_at(t1) < -cs.exact_edge_tolerance && l1 - t1 < end_clear) return false;
     for (double t : {t0, t1}) {
       if (count < 8) points[count++] = Point{base + a * t, u, gap_at(t)};
     }

@@ -72,17 +72,38 @@ std::vector<TaggedFace> PrimitiveFaces(const Primitive& prim, int sides, const R
     const double a = 2 * kPi * k / n + kPi / n;
     return Eigen::Vector3d(rc * std::cos(a), rc * std::sin(a), z);
   };
+  // A chamfered cylinder (c > 0): the sides end c short of each end, where the n faces tangent to
+  // the 45-degree cone take over, down to the end face of the polygon of radius r - c. The cone's
+  // faces count as the end's feature (kTop or kBottom).
+  const double c = prim.chamfer;
+  const double s = (prim.radius - c) / prim.radius;  // the end polygon's scale
+  auto end_corner = [&](int k, double z) {
+    Eigen::Vector3d p = corner(k, z);
+    p.x() *= s;
+    p.y() *= s;
+    return p;
+  };
   for (int k = 0; k < n; ++k) {
     const double a = 2 * kPi * k / n;
     add(Eigen::Vector3d(std::cos(a), std::sin(a), 0),
-        {corner(k - 1, -hl), corner(k, -hl), corner(k, hl), corner(k - 1, hl)}, FeatureKind::kSide,
-        k);
+        {corner(k - 1, -hl + c), corner(k, -hl + c), corner(k, hl - c), corner(k - 1, hl - c)},
+        FeatureKind::kSide, k);
+  }
+  const double r2 = 1.0 / std::sqrt(2.0);
+  for (int k = 0; c > 0 && k < n; ++k) {
+    const double a = 2 * kPi * k / n;
+    add(Eigen::Vector3d(r2 * std::cos(a), r2 * std::sin(a), r2),
+        {corner(k - 1, hl - c), corner(k, hl - c), end_corner(k, hl), end_corner(k - 1, hl)},
+        FeatureKind::kTop, n + 2 + k);
+    add(Eigen::Vector3d(r2 * std::cos(a), r2 * std::sin(a), -r2),
+        {end_corner(k - 1, -hl), end_corner(k, -hl), corner(k, -hl + c), corner(k - 1, -hl + c)},
+        FeatureKind::kBottom, 2 * n + 2 + k);
   }
   std::vector<Eigen::Vector3d> top;
   std::vector<Eigen::Vector3d> bottom;
   for (int k = 0; k < n; ++k) {
-    top.push_back(corner(k, hl));
-    bottom.push_back(corner(n - 1 - k, -hl));
+    top.push_back(end_corner(k, hl));
+    bottom.push_back(end_corner(n - 1 - k, -hl));
   }
   add(Eigen::Vector3d::UnitZ(), top, FeatureKind::kTop, n);
   add(-Eigen::Vector3d::UnitZ(), bottom, FeatureKind::kBottom, n + 1);
@@ -115,6 +136,29 @@ bool Disjoint(const ConvexPolyhedron& piece, const std::vector<TaggedFace>& hole
     if (AllOutside(hv, f.normal, f.offset)) return true;
   }
   return false;
+}
+
+// A convex piece of component `component`, each face with its origin (`origins`, by tag).
+CollisionPiece HullPiece(const ConvexPolyhedron& p, int component, const RigidTransform& X_PC,
+                         const std::vector<FaceOrigin>& origins) {
+  CollisionPiece piece;
+  piece.component = component;
+  piece.shape = PieceShape::kConvexHull;
+  piece.X_PC = X_PC;
+  piece.vertices_C = p.Vertices();
+  piece.volume_in3 = p.Volume();
+  for (const PolyFace& f : p.faces()) {
+    PieceFace pf;
+    pf.normal_C = f.normal;
+    pf.offset = f.offset;
+    pf.polygon_C = f.loop;
+    LAMA_CHECK(f.tag >= 0 && f.tag < static_cast<int>(origins.size()));
+    pf.origin = origins[static_cast<std::size_t>(f.tag)];
+    if (pf.origin.kind == FaceOrigin::Kind::kHole)
+      piece.hole_faces.push_back(static_cast<int>(piece.faces.size()));
+    piece.faces.push_back(std::move(pf));
+  }
+  return piece;
 }
 
 }  // namespace
@@ -192,6 +236,7 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
         piece.shape = PieceShape::kCylinder;
         piece.radius = host.primitive.radius;
         piece.half_length = host.primitive.length / 2;
+        piece.chamfer = host.primitive.chamfer;
       } else {
         piece.shape = PieceShape::kBox;
         piece.half_extents = host.primitive.size / 2;
@@ -323,26 +368,8 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
       pieces = std::move(next);
     }
 
-    for (const ConvexPolyhedron& p : pieces) {
-      CollisionPiece piece;
-      piece.component = host_index;
-      piece.shape = PieceShape::kConvexHull;
-      piece.X_PC = host.X_PC;
-      piece.vertices_C = p.Vertices();
-      piece.volume_in3 = p.Volume();
-      for (const PolyFace& f : p.faces()) {
-        PieceFace pf;
-        pf.normal_C = f.normal;
-        pf.offset = f.offset;
-        pf.polygon_C = f.loop;
-        LAMA_CHECK(f.tag >= 0 && f.tag < static_cast<int>(origins.size()));
-        pf.origin = origins[static_cast<std::size_t>(f.tag)];
-        if (pf.origin.kind == FaceOrigin::Kind::kHole)
-          piece.hole_faces.push_back(static_cast<int>(piece.faces.size()));
-        piece.faces.push_back(std::move(pf));
-      }
-      out.push_back(std::move(piece));
-    }
+    for (const ConvexPolyhedron& p : pieces)
+      out.push_back(HullPiece(p, host_index, host.X_PC, origins));
   }
   return out;
 }
@@ -405,10 +432,21 @@ PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
     const double rho = p_C.head<2>().norm();
     const Eigen::Vector3d radial =
         rho > 0 ? Eigen::Vector3d(p_C.x() / rho, p_C.y() / rho, 0) : Eigen::Vector3d::UnitX();
-    const std::vector<Candidate<FeatureKind>> c = {
-        {std::abs(prim.radius - rho), radial, FeatureKind::kSide},
-        {std::abs(prim.length / 2 - p_C.z()), Eigen::Vector3d::UnitZ(), FeatureKind::kTop},
-        {std::abs(prim.length / 2 + p_C.z()), -Eigen::Vector3d::UnitZ(), FeatureKind::kBottom}};
+    const double h = piece.half_length;
+    const double ch = piece.chamfer;
+    std::vector<Candidate<FeatureKind>> c = {
+        {std::abs(prim.radius - rho) + std::max(0.0, std::abs(p_C.z()) - (h - ch)), radial,
+         FeatureKind::kSide},
+        {std::abs(h - p_C.z()), Eigen::Vector3d::UnitZ(), FeatureKind::kTop},
+        {std::abs(h + p_C.z()), -Eigen::Vector3d::UnitZ(), FeatureKind::kBottom}};
+    if (ch > 0) {
+      // The chamfers' cones, rho + |z| = r + h - c, belong to their ends.
+      const double off =
+          std::abs(rho + std::abs(p_C.z()) - (prim.radius + h - ch)) / std::sqrt(2.0);
+      const double zs = p_C.z() < 0 ? -1.0 : 1.0;
+      const Eigen::Vector3d n = (radial + zs * Eigen::Vector3d::UnitZ()).normalized();
+      c.push_back({off, n, zs > 0 ? FeatureKind::kTop : FeatureKind::kBottom});
+    }
     return {piece.component, Choose(c, normal_C, tolerance)};
   }
   std::vector<Candidate<PieceFeature>> c;

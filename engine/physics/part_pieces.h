@@ -1,14 +1,15 @@
 #pragma once
 // A part as convex collision pieces (thesis II.2.2: holes are negative volumes).
 //
-// A solid component without holes stays an exact primitive (a box, or an exact cylinder). A solid
-// with holes (its child components of type cuboid-hole / cylinder-hole) is cut into convex pieces:
-// each hole H, in turn, splits every piece it touches into one piece per face f of H - the part of
-// the piece outside f and inside the cone from H's center through f. For a cylinder-hole those are
-// the sectors around its axis, each bounded on the inside by the flat face of the hole's prism,
-// which is circumscribed about the true hole (faces tangent to the radius, notation.md): a pin in a
-// hole of the same orientation is clear of every face by the true clearance, and the corners add
-// radius * (1/cos(pi/n) - 1) of room, which ChooseSides keeps below a tenth of the fit's clearance.
+// A solid component without holes stays an exact primitive (a box, or an exact cylinder, chamfered
+// or not). A solid with holes (its child components of type cuboid-hole / cylinder-hole) is cut
+// into convex pieces: each hole H, in turn, splits every piece it touches into one piece per face f
+// of H - the part of the piece outside f and inside the cone from H's center through f. For a
+// cylinder-hole those are the sectors around its axis, each bounded on the inside by the flat face
+// of the hole's prism, which is circumscribed about the true hole (faces tangent to the radius,
+// notation.md): a pin in a hole of the same orientation is clear of every face by the true
+// clearance, and the corners add radius * (1/cos(pi/n) - 1) of room, which ChooseSides keeps below
+// a tenth of the fit's clearance.
 //
 // Every face of a piece remembers where it came from (the host's surface, a hole's surface, or an
 // internal cut between pieces), so a contact on a piece maps back to (component, feature), and the
@@ -50,8 +51,9 @@ struct CollisionPiece {
   Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();  // kBox (in)
   double radius = 0.0;                                     // kCylinder, axis along C's z (in)
   double half_length = 0.0;                                // kCylinder (in)
-  std::vector<PieceFace> faces;                            // kConvexHull: every face
-  std::vector<Eigen::Vector3d> vertices_C;                 // kConvexHull
+  double chamfer = 0.0;                     // kCylinder: 45-degree chamfer on both ends (in)
+  std::vector<PieceFace> faces;             // kConvexHull: every face
+  std::vector<Eigen::Vector3d> vertices_C;  // kConvexHull
   std::vector<int> hole_faces;  // kConvexHull: indices into `faces` of faces on a hole's surface
   double volume_in3 = 0.0;
 };

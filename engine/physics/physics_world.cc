@@ -12,6 +12,7 @@
 
 #include "engine/common/error.h"
 #include "engine/physics/bullet_convert.h"
+#include "engine/physics/chamfered_cylinder_shape.h"
 #include "engine/physics/collision_hooks.h"
 #include "engine/physics/convex_polyhedron.h"
 #include "engine/physics/cylinder_face_collision.h"
@@ -116,6 +117,11 @@ struct PhysicsWorld::Impl {
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
                                            &cylinder_hull);
     dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE,
+                                           &hull_cylinder);
+    // Chamfered cylinders (the only custom convex shape) get the same exact pin-in-hole contact.
+    dispatcher.registerCollisionCreateFunc(CUSTOM_CONVEX_SHAPE_TYPE, CONVEX_HULL_SHAPE_PROXYTYPE,
+                                           &cylinder_hull);
+    dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CUSTOM_CONVEX_SHAPE_TYPE,
                                            &hull_cylinder);
     world.setGravity(btVector3(0, 0, -ws.gravity_in_s2 * kInch));
     world.getDispatchInfo().m_deterministicOverlappingPairs = true;
@@ -475,6 +481,10 @@ BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
     std::unique_ptr<btCollisionShape> shape;
     if (piece.shape == PieceShape::kBox) {
       shape = w.MakeBox(piece.half_extents, &normals, &offsets);
+    } else if (piece.shape == PieceShape::kCylinder && piece.chamfer > 0) {
+      shape = std::make_unique<GrownAabb<ChamferedCylinderShapeZ>>(
+          w.Growth(), piece.radius * kInch, piece.half_length * kInch, piece.chamfer * kInch,
+          margin * kInch);
     } else if (piece.shape == PieceShape::kCylinder) {
       auto cyl = std::make_unique<GrownAabb<btCylinderShapeZ>>(
           w.Growth(),

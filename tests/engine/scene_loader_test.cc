@@ -130,6 +130,44 @@ TEST(SceneLoaderTest, LocatedErrors) {
               "has no material");
 }
 
+TEST(SceneLoaderTest, ChamferedCylinders) {
+  const std::string h = kHeader;
+  const SceneModel s = LoadSceneText(h + "    components: [{name: P, type: cylinder, radius: 0.08, "
+                                         "length: 0.5, chamfer: 0.25 mm}]\n",
+                                     "inline.yaml");
+  const Primitive& p = s.parts[0].components[0].primitive;
+  EXPECT_NEAR(p.chamfer, 0.25 / 25.4, 1e-15);
+  // The volume loses the two rings between the cylinder and the cones, checked by slices.
+  double v = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double z = -0.25 + (i + 0.5) * 0.5 / n;
+    const double rho = std::min(0.08, 0.08 + 0.25 - p.chamfer - std::abs(z));
+    v += kPi * rho * rho * 0.5 / n;
+  }
+  EXPECT_NEAR(p.Volume(), v, 1e-9);
+  EXPECT_LT(p.Volume(), kPi * 0.08 * 0.08 * 0.5);
+  EXPECT_TRUE(p.ContainsPoint({0.07, 0, 0.2}));
+  EXPECT_FALSE(p.ContainsPoint({0.079, 0, 0.249}));  // cut off by the chamfer
+  EXPECT_TRUE(p.ContainsPoint({0.0, 0.07, -0.249}));
+
+  ExpectError(h + "    components: [{name: X, type: cuboid, size: [1, 1, 1], chamfer: 0.1}]\n", 5,
+              68, "chamfer is for cylinders");
+  ExpectError(h + "    components: [{name: X, type: cylinder, radius: 0.1, length: 1, chamfer: "
+                  "0.1}]\n",
+              5, 77, "expected less than the radius 0.1");
+  ExpectError(h + "    components: [{name: X, type: cylinder, radius: 1, length: 0.1, chamfer: "
+                  "0.05}]\n",
+              5, 77, "expected less than half the length 0.05");
+  ExpectError(
+      h + "    components: [{name: X, type: cylinder, radius: 1, length: 1, chamfer: -1}]\n", 5, 75,
+      "expected a length of 0 or more");
+  ExpectError(h + "    components:\n      - {name: X, type: cylinder, radius: 1, length: 1}\n"
+                  "      - {name: H, type: cylinder-hole, radius: 0.5, length: 1, chamfer: 0.1, "
+                  "link: {to: X}}\n",
+              7, 73, "chamfer is for solid cylinders");
+}
+
 TEST(SceneLoaderTest, ConstraintErrorsPointIntoTheString) {
   const std::string h = kHeader;
   ExpectError(h + "    components:\n      - {name: X, type: cuboid, size: [1, 1, 1]}\n"
@@ -187,6 +225,7 @@ TEST(SceneLoaderTest, SaveThenLoadGivesTheSameModel) {
       EXPECT_EQ(ca.primitive.size, cb.primitive.size);
       EXPECT_EQ(ca.primitive.radius, cb.primitive.radius);
       EXPECT_EQ(ca.primitive.length, cb.primitive.length);
+      EXPECT_EQ(ca.primitive.chamfer, cb.primitive.chamfer);
       EXPECT_EQ(ca.parent, cb.parent);
       EXPECT_TRUE(ca.X_PC.IsApprox(cb.X_PC, 1e-14)) << ca.name;
     }

@@ -187,3 +187,36 @@ TEST(DecomposeTest, ClassifiesBoxCornersByTheNormal) {
 
 }  // namespace
 }  // namespace lama::physics
+
+namespace lama::physics {
+namespace {
+
+TEST(ClassifyTest, AChamferBelongsToItsEnd) {
+  Part pin;
+  pin.name = "P";
+  Component c;
+  c.name = "PIN";
+  c.primitive = Primitive::Cylinder(0.08, 0.5);
+  c.primitive.chamfer = 0.01;
+  pin.components.push_back(c);
+  DecompositionOptions opt;
+  const std::vector<CollisionPiece> pieces = DecomposePart(pin, opt);
+  ASSERT_EQ(pieces.size(), 1u);  // one exact (chamfered) cylinder
+  ASSERT_EQ(pieces[0].shape, PieceShape::kCylinder);
+  EXPECT_EQ(pieces[0].chamfer, 0.01);
+  const Eigen::Vector3d cone_n = Eigen::Vector3d(1, 0, 1).normalized();
+  // Halfway down the top chamfer's cone, and on the bottom one.
+  EXPECT_EQ(ClassifyPoint(pin, pieces[0], {0.075, 0, 0.245}, cone_n).feature, FeatureKind::kTop);
+  EXPECT_EQ(
+      ClassifyPoint(pin, pieces[0], {0, -0.075, -0.245}, Eigen::Vector3d(0, -1, -1).normalized())
+          .feature,
+      FeatureKind::kBottom);
+  // On the side just before the chamfer, and on the end face.
+  EXPECT_EQ(ClassifyPoint(pin, pieces[0], {0.08, 0, 0.238}, Eigen::Vector3d::UnitX()).feature,
+            FeatureKind::kSide);
+  EXPECT_EQ(ClassifyPoint(pin, pieces[0], {0.02, 0, 0.25}, Eigen::Vector3d::UnitZ()).feature,
+            FeatureKind::kTop);
+}
+
+}  // namespace
+}  // namespace lama::physics

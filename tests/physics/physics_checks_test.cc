@@ -33,6 +33,19 @@ TEST(PhysicsCheckTest, OffsetPegLandsOnTheRim) {
   EXPECT_LE(Figure(r, "inside_in"), 0.0005);
 }
 
+TEST(PhysicsCheckTest, AChamferLeadsTheOffsetPegIntoTheHole) {
+  // The same landing, 3 clearances off, with the pin's ends chamfered 0.01 in x 45 deg: its tip,
+  // 0.0705 in in radius, lands inside the hole's mouth and the chamfer slides the pin in under
+  // the inserting force, where the sharp pin above stays on the rim.
+  Scenario chamfered = RodOnPin();
+  Part& pin =
+      chamfered.scene.parts[static_cast<std::size_t>(chamfered.scene.FindPart("PISTON-PIN"))];
+  pin.components[0].primitive.chamfer = 0.01;
+  const CheckResult r = CheckRimLanding(chamfered, {});
+  EXPECT_FALSE(r.pass) << r.summary;  // the check expects the rim
+  EXPECT_GT(Figure(r, "inside_in"), 0.005);
+}
+
 TEST(PhysicsCheckTest, GuardedMoveStopsOnTheTable) {
   const CheckResult r = CheckTableTouch(RodOnPin(), {});
   EXPECT_TRUE(r.pass) << r.summary;
