@@ -69,6 +69,14 @@ parts:
         type: cylinder-hole
         radius: 0.081       # [C] the same fit as the rod's small end (0.0005 in radial clearance)
         length: 0.589       # through both bosses: the body's diameter
+        mouth_chamfer: {size: 0.015, at: [-0.2345]}
+                            # [C] the far boss's mouth into the cavity (docs/scenes.md). Pushed
+                            #     across the cavity (Fig 1.8's PUSH-INTO), the pin droops in the near
+                            #     boss by its clearance, 2 x 0.0005 / 0.06 rad, and its tip meets the
+                            #     far boss 0.008 in low: a sharp bore stops it. The near boss (x > 0,
+                            #     where the pin goes in first) stays sharp: a chamfer there shortens
+                            #     the 0.06 in the piston hangs on and it creeps along the pin 0.03
+                            #     in more (measured). The pin stays sharp for the rod-on-pin study.
         link: {to: BODY, offset: [0, 0, -0.025], angles: [0, pi/2, 0]}
                             # [C] axis along the body's x (FRONT), 0.25 in from the open end, so that
                             #     the rod's small end (radius 0.134) clears the crown by 0.066 in

@@ -245,4 +245,70 @@ MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_
   return placed;
 }
 
+std::vector<HoleMouth> InnerMouths(const Part& part, int hole) {
+  const Component& h = part.component(hole);
+  std::vector<HoleMouth> mouths;
+  if (h.parent < 0 || h.primitive.type != PrimitiveType::kCylinderHole) return mouths;
+  const double half = h.primitive.length / 2;
+  std::vector<std::pair<double, double>> spans;
+  for (std::size_t i = 0; i < part.components.size(); ++i) {
+    const Component& o = part.components[i];
+    if (static_cast<int>(i) == hole || o.parent != h.parent || !o.primitive.is_hole()) continue;
+    const RigidTransform X_OH = o.X_PC.inverse() * h.X_PC;
+    auto [lo, hi] = LineInterval(o.primitive, X_OH.translation(), X_OH.rotation().col(2));
+    lo = std::max(lo, -half);
+    hi = std::min(hi, half);
+    if (hi > lo) spans.emplace_back(lo, hi);
+  }
+  std::sort(spans.begin(), spans.end());
+  std::vector<std::pair<double, double>> merged;
+  for (const auto& s : spans) {
+    if (!merged.empty() && s.first <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, s.second);
+    } else {
+      merged.push_back(s);
+    }
+  }
+  constexpr double kTol = 1e-9;
+  for (std::size_t k = 0; k < merged.size(); ++k) {
+    // The bore on the solid side runs to the hole's end or to the next span.
+    const double before = k == 0 ? -half : merged[k - 1].second;
+    const double after = k + 1 == merged.size() ? half : merged[k + 1].first;
+    if (merged[k].first > -half + kTol)
+      mouths.push_back({merged[k].first, 1.0, merged[k].first - before});
+    if (merged[k].second < half - kTol)
+      mouths.push_back({merged[k].second, -1.0, after - merged[k].second});
+  }
+  return mouths;
+}
+
+std::vector<HoleMouth> ChamferedMouths(const Part& part, int hole) {
+  const Primitive& prim = part.component(hole).primitive;
+  std::vector<HoleMouth> out;
+  if (prim.mouth_chamfer <= 0) return out;
+  for (const HoleMouth& m : InnerMouths(part, hole)) {
+    bool chosen = prim.mouth_chamfer_at.empty();
+    for (double z : prim.mouth_chamfer_at) chosen = chosen || std::abs(z - m.z) <= kMouthMatch;
+    if (chosen) out.push_back(m);
+  }
+  return out;
+}
+
+MassProperties MouthChamferMass(const Part& part, int hole, double density_g_cm3) {
+  MassProperties total;
+  const Component& h = part.component(hole);
+  const double c = h.primitive.mouth_chamfer;
+  if (c <= 0) return total;
+  const double r = h.primitive.radius;
+  const double kg_per_in3 = kCubicCmPerCubicInch * density_g_cm3 / 1000.0;
+  for (const HoleMouth& m : ChamferedMouths(part, hole)) {
+    MassProperties ring;
+    ring.mass_kg = kPi * (r * c * c + c * c * c / 3) * kg_per_in3;
+    // The ring's centroid, a little into the bore from the mouth.
+    ring.com_P = h.X_PC * Eigen::Vector3d(0, 0, m.z - m.open * c / 3);
+    AccumulateMass(ring, RigidTransform::Identity(), 1, &total);
+  }
+  return total;
+}
+
 }  // namespace lama

@@ -95,6 +95,24 @@ void AccumulateMass(const MassProperties& part, const RigidTransform& X_PC, doub
 MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_g_cm3,
                                      int cells_per_axis = 64);
 
+// Where a cylinder-hole opens into another hole of its host (the piston's pin bore into its
+// cavity): the points, strictly inside the hole's length, where its axis leaves the union of the
+// host's other holes. A mouth is taken as square to the hole's axis there.
+struct HoleMouth {
+  double z = 0.0;     // along the hole's axis, in its frame (in)
+  double open = 1.0;  // +1 when the other hole lies towards +z, -1 towards -z
+  double bore = 0.0;  // how far the hole runs on, away from the opening, to its end or next mouth
+};
+std::vector<HoleMouth> InnerMouths(const Part& part, int hole);
+// The inner mouths that Primitive::mouth_chamfer chamfers: all of them, or those within
+// kMouthMatch of a place in mouth_chamfer_at; none when the hole has no mouth chamfer.
+constexpr double kMouthMatch = 1e-3;  // in
+std::vector<HoleMouth> ChamferedMouths(const Part& part, int hole);
+// The material a hole's mouth chamfers (Primitive::mouth_chamfer) take off: each ring between the
+// 45-degree cone and the bore, pi (r c^2 + c^3 / 3), as a point mass at the mouth, in P (to be
+// subtracted, sign -1).
+MassProperties MouthChamferMass(const Part& part, int hole, double density_g_cm3);
+
 template <typename DensityOf>
 MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
   MassProperties total;
@@ -113,6 +131,9 @@ MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
     if (c.primitive.is_hole() && c.parent >= 0) {
       AccumulateMass(HoleOverlapCorrection(*this, static_cast<int>(i), density),
                      RigidTransform::Identity(), 1, &total);
+      if (c.primitive.mouth_chamfer > 0)
+        AccumulateMass(MouthChamferMass(*this, static_cast<int>(i), density),
+                       RigidTransform::Identity(), -1, &total);
     }
   }
   return total;

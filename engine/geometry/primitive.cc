@@ -148,6 +148,11 @@ std::string Primitive::Validate() const {
     if (chamfer > 0 && type != PrimitiveType::kCylinder) return "only a cylinder takes a chamfer";
     if (chamfer >= radius) return "chamfer must be less than the radius";
     if (2 * chamfer >= length) return "chamfer must be less than half the length";
+    if (!std::isfinite(mouth_chamfer) || mouth_chamfer < 0)
+      return "mouth_chamfer must be a length of 0 or more";
+    if (mouth_chamfer > 0 && type != PrimitiveType::kCylinderHole)
+      return "only a cylinder-hole takes a mouth_chamfer";
+    if (mouth_chamfer >= radius) return "mouth_chamfer must be less than the radius";
     return {};
   }
   const char* names[] = {"x", "y", "z"};

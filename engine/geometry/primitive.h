@@ -50,6 +50,13 @@ struct Primitive {
   // constraints keep the enclosing cylinder (conservative for collisions); the mass and the physics
   // see the chamfer.
   double chamfer = 0.0;
+  // kCylinderHole: a 45-degree chamfer, this long along the axis and this deep, on every mouth
+  // where the hole opens into another hole of its host (InnerMouths in part.h: the piston's pin
+  // bore into its cavity); 0 for sharp mouths. The hole's own ends stay sharp. The physics and
+  // the mass see it; the spatial model and the planners keep the plain hole.
+  double mouth_chamfer = 0.0;
+  // The mouths chamfered, by their place along the hole's axis (z of its frame, in); empty: all.
+  std::vector<double> mouth_chamfer_at;
 
   static Primitive Cuboid(double x, double y, double z, bool hole = false);
   static Primitive Cylinder(double radius, double length, bool hole = false, int sides = 8);

@@ -428,6 +428,15 @@ std::string SaveSceneYaml(const SceneModel& scene) {
         out << YAML::Key << "sides" << YAML::Value << c.primitive.sides;
         if (c.primitive.chamfer > 0)
           out << YAML::Key << "chamfer" << YAML::Value << Num(c.primitive.chamfer);
+        if (c.primitive.mouth_chamfer > 0 && c.primitive.mouth_chamfer_at.empty())
+          out << YAML::Key << "mouth_chamfer" << YAML::Value << Num(c.primitive.mouth_chamfer);
+        if (c.primitive.mouth_chamfer > 0 && !c.primitive.mouth_chamfer_at.empty()) {
+          out << YAML::Key << "mouth_chamfer" << YAML::Value << YAML::Flow << YAML::BeginMap;
+          out << YAML::Key << "size" << YAML::Value << Num(c.primitive.mouth_chamfer);
+          out << YAML::Key << "at" << YAML::Value << YAML::BeginSeq;
+          for (double z : c.primitive.mouth_chamfer_at) out << Num(z);
+          out << YAML::EndSeq << YAML::EndMap;
+        }
       } else {
         out << YAML::Key << "size" << YAML::Value;
         EmitVector(out, c.primitive.size);

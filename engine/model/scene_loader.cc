@@ -166,10 +166,20 @@ void CheckHoleFitsHost(const Document& doc, const YAML::Node& where, const Compo
   }
 }
 
+// A chamfer's length (a cylinder's or a hole mouth's): 0 or more and less than the radius.
+double GetChamfer(const Document& doc, const YAML::Node& node, const std::string& what,
+                  double radius) {
+  const double c = yaml::GetLength(doc, node, what);
+  if (!(c >= 0)) doc.Fail(node, what + ": expected a length of 0 or more, got " + G(c));
+  if (c >= radius)
+    doc.Fail(node, what + ": expected less than the radius " + G(radius) + ", got " + G(c));
+  return c;
+}
+
 Component ParseComponentShape(const Document& doc, const YAML::Node& node) {
   yaml::CheckKeys(doc, node, "component",
                   {"name", "aliases", "type", "size", "radius", "length", "sides", "chamfer",
-                   "material", "link", "constraints", "note"});
+                   "mouth_chamfer", "material", "link", "constraints", "note"});
   Component c;
   c.loc = doc.Where(node);
   c.name = yaml::GetName(doc, yaml::Required(doc, node, "name", "component"), "component name");
@@ -199,19 +209,36 @@ Component ParseComponentShape(const Document& doc, const YAML::Node& node) {
     if (YAML::Node ch = node["chamfer"]) {
       if (c.primitive.type != PrimitiveType::kCylinder)
         doc.Fail(ch, "chamfer is for solid cylinders; " + c.name + " is a " + type_name);
-      c.primitive.chamfer = yaml::GetLength(doc, ch, "chamfer of " + c.name);
-      if (!(c.primitive.chamfer >= 0))
-        doc.Fail(ch, "chamfer of " + c.name + ": expected a length of 0 or more, got " +
-                         G(c.primitive.chamfer));
-      if (c.primitive.chamfer >= c.primitive.radius)
-        doc.Fail(ch, "chamfer of " + c.name + ": expected less than the radius " +
-                         G(c.primitive.radius) + ", got " + G(c.primitive.chamfer));
+      c.primitive.chamfer = GetChamfer(doc, ch, "chamfer of " + c.name, c.primitive.radius);
       if (2 * c.primitive.chamfer >= c.primitive.length)
         doc.Fail(ch, "chamfer of " + c.name + ": expected less than half the length " +
                          G(c.primitive.length / 2) + ", got " + G(c.primitive.chamfer));
     }
+    if (YAML::Node mc = node["mouth_chamfer"]) {
+      if (c.primitive.type != PrimitiveType::kCylinderHole)
+        doc.Fail(mc, "mouth_chamfer is for cylinder-holes; " + c.name + " is a " + type_name +
+                         (c.primitive.type == PrimitiveType::kCylinder
+                              ? " (a solid cylinder takes chamfer)"
+                              : ""));
+      // {size: C, at: [z, ...]} or C. (Assigning to a YAML::Node would overwrite what it refers
+      // to, so the size's node is chosen once.)
+      if (mc.IsMap()) yaml::CheckKeys(doc, mc, "mouth_chamfer of " + c.name, {"size", "at"});
+      const YAML::Node size =
+          mc.IsMap() ? yaml::Required(doc, mc, "size", "mouth_chamfer of " + c.name) : mc;
+      if (mc.IsMap()) {
+        const YAML::Node at = yaml::Required(doc, mc, "at", "mouth_chamfer of " + c.name);
+        if (!at.IsSequence() || at.size() == 0)
+          doc.Fail(at, "mouth_chamfer of " + c.name +
+                           ": at: expected a list of places along the hole's axis, e.g. [-0.2345]");
+        for (const YAML::Node& z : at)
+          c.primitive.mouth_chamfer_at.push_back(
+              yaml::GetLength(doc, z, "place of a chamfered mouth of " + c.name));
+      }
+      c.primitive.mouth_chamfer =
+          GetChamfer(doc, size, "mouth_chamfer of " + c.name, c.primitive.radius);
+    }
   } else {
-    for (const char* bad : {"radius", "length", "sides", "chamfer"}) {
+    for (const char* bad : {"radius", "length", "sides", "chamfer", "mouth_chamfer"}) {
       if (node[bad])
         doc.Fail(node[bad],
                  std::string(bad) + " is for cylinders; a " + type_name + " takes size: [x, y, z]");
@@ -356,6 +383,34 @@ Part ParsePart(const Document& doc, const YAML::Node& node) {
     const Component& added = part.components.back();
     if (added.primitive.is_hole()) {
       CheckHoleFitsHost(doc, cn, added, part.component(added.parent));
+    }
+  }
+  // A mouth chamfer needs the host's other holes, which may come later in the list.
+  for (std::size_t i = 0; i < comp_nodes.size(); ++i) {
+    const Component& c = part.components[i];
+    const double mc = c.primitive.mouth_chamfer;
+    if (mc <= 0) continue;
+    const YAML::Node where = comp_nodes[i]["mouth_chamfer"];
+    const std::vector<HoleMouth> all = InnerMouths(part, static_cast<int>(i));
+    if (all.empty()) {
+      doc.Fail(where, "mouth_chamfer of " + c.name +
+                          ": the hole opens into no other hole of its host (a mouth chamfer is "
+                          "for a bore that opens into a cavity; the hole's own ends stay sharp)");
+    }
+    std::string places;
+    for (const HoleMouth& m : all) places += (places.empty() ? "" : ", ") + G(m.z);
+    for (std::size_t k = 0; k < c.primitive.mouth_chamfer_at.size(); ++k) {
+      const double z = c.primitive.mouth_chamfer_at[k];
+      bool found = false;
+      for (const HoleMouth& m : all) found = found || std::abs(m.z - z) <= kMouthMatch;
+      if (!found)
+        doc.Fail(where["at"][k], "mouth_chamfer of " + c.name + ": no mouth at z " + G(z) +
+                                     " of the hole (its mouths are at " + places + ")");
+    }
+    for (const HoleMouth& m : ChamferedMouths(part, static_cast<int>(i))) {
+      if (mc >= m.bore)
+        doc.Fail(where, "mouth_chamfer of " + c.name + ": expected less than the bore it opens " +
+                            G(m.bore) + " long (at z " + G(m.z) + " of the hole), got " + G(mc));
     }
   }
   return part;

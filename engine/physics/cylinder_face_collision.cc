@@ -81,16 +81,19 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
   // generator's extent - ends c short of each end.
   const btCollisionShape* pin_shape = cylinder_wrap->getCollisionShape();
   int up = 2;
-  double h = 0.0;
+  double h = 0.0;       // the side's half extent
+  double h_full = 0.0;  // the pin's
   double r = 0.0;
   if (pin_shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
     const btCylinderShape* cyl = static_cast<const btCylinderShape*>(pin_shape);
     up = cyl->getUpAxis();
     h = cyl->getHalfExtentsWithMargin()[up];
+    h_full = h;
     r = cyl->getRadius();
   } else {
     const ChamferedCylinderShapeZ* cyl = static_cast<const ChamferedCylinderShapeZ*>(pin_shape);
     h = cyl->half_length() - cyl->chamfer();
+    h_full = cyl->half_length();
     r = cyl->radius();
   }
   const btTransform& X_WC =
@@ -114,7 +117,27 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
     const btVector3 u = -n_out;
     const double w = -face.offset * kUnitsPerInch;  // u . x on the face
     const double ua = u.dot(a);
-    if (std::abs(ua) > max_sin) continue;  // not a face along this pin (a blind hole's bottom)
+    if (std::abs(ua) > max_sin) {
+      if (std::abs(ua) >= std::cos(cs.exact_max_tilt)) continue;  // a blind hole's bottom
+      // A face slanted to the pin (a mouth's chamfer, docs/scenes.md): the pin's tip on it is
+      // GJK's case. The pin is clear of it when, where the pin spans the face along its axis,
+      // its deepest point into the material is short of the face's plane by a margin.
+      double p0 = std::numeric_limits<double>::infinity();
+      double p1 = -p0;
+      for (const Eigen::Vector3d& v : face.polygon_C) {
+        const double p = a.dot(Bt(v) * kUnitsPerInch) - a.dot(c);
+        p0 = std::min(p0, p);
+        p1 = std::max(p1, p);
+      }
+      const double s0 = std::max(-h_full, p0);
+      const double s1 = std::min(h_full, p1);
+      if (s0 <= s1) {
+        const double deepest =
+            std::max(u.dot(c + a * s0), u.dot(c + a * s1)) + r * (u - a * ua).length();
+        if (w - deepest < 3.0 * cs.exact_threshold + cs.exact_edge_tolerance) return false;
+      }
+      continue;
+    }
     any_face = true;
     const btVector3 e = (u - a * ua).normalized();
     const btVector3 base = c + e * r;  // the generator nearest the face: L(t) = base + t a

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -257,6 +258,68 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
     for (const TaggedFace& f : host_faces) hull = hull.Clipped(f.normal, f.offset, f.tag);
     std::vector<ConvexPolyhedron> pieces = {hull};
 
+    // Cuts the pieces by a convex hole given by its faces: a piece that meets it is split into its
+    // parts outside each face f within f's cell (`cells`).
+    auto subtract = [&](const std::vector<TaggedFace>& hole_faces,
+                        const std::vector<std::vector<HalfSpace>>& cells, double grow) {
+      // A box around the hole, a little larger than it: most of a large piece lies outside it and
+      // stays whole; only what is inside is cut into the hole's cones.
+      Eigen::Vector3d box_lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+      Eigen::Vector3d box_hi = -box_lo;
+      for (const TaggedFace& f : hole_faces) {
+        for (const Eigen::Vector3d& v : f.polygon) {
+          box_lo = box_lo.cwiseMin(v);
+          box_hi = box_hi.cwiseMax(v);
+        }
+      }
+      box_lo -= Eigen::Vector3d::Constant(grow);
+      box_hi += Eigen::Vector3d::Constant(grow);
+      std::vector<ConvexPolyhedron> next;
+      for (const ConvexPolyhedron& whole : pieces) {
+        if (Disjoint(whole, hole_faces)) {
+          next.push_back(whole);
+          continue;
+        }
+        ConvexPolyhedron p = whole;
+        {
+          ConvexPolyhedron inside = whole;
+          for (int a = 0; a < 3; ++a) {
+            Eigen::Vector3d n = Eigen::Vector3d::Zero();
+            n[a] = 1;
+            inside =
+                inside.Clipped(n, box_hi[a], internal_tag).Clipped(-n, -box_lo[a], internal_tag);
+          }
+          if (inside.Volume() < 0.5 * whole.Volume()) {
+            // Keep the parts outside the box whole: outside face i, inside faces 0..i-1.
+            ConvexPolyhedron rest = whole;
+            for (int a = 0; a < 3; ++a) {
+              for (int s = 0; s < 2; ++s) {
+                Eigen::Vector3d n = Eigen::Vector3d::Zero();
+                n[a] = s == 0 ? 1 : -1;
+                const double d = s == 0 ? box_hi[a] : -box_lo[a];
+                ConvexPolyhedron outside = rest.Clipped(-n, -d, internal_tag);
+                if (!outside.empty() && outside.Volume() > options.min_piece_volume_in3)
+                  next.push_back(std::move(outside));
+                rest = rest.Clipped(n, d, internal_tag);
+              }
+            }
+            p = rest;
+            if (p.empty()) continue;
+          }
+        }
+        for (std::size_t fi = 0; fi < hole_faces.size(); ++fi) {
+          const TaggedFace& f = hole_faces[fi];
+          ConvexPolyhedron q = p.Clipped(-f.normal, -f.offset, f.tag);  // outside face f ...
+          for (const HalfSpace& wall : cells[fi]) {                     // ... within its cell
+            if (q.empty()) break;
+            q = q.Clipped(wall.normal, wall.offset, internal_tag);
+          }
+          if (!q.empty() && q.Volume() > options.min_piece_volume_in3) next.push_back(std::move(q));
+        }
+      }
+      pieces = std::move(next);
+    };
+
     // Largest holes first: later, smaller holes then split fewer pieces.
     std::stable_sort(holes.begin(), holes.end(), [&](int a, int b) {
       return part.component(a).primitive.Volume() > part.component(b).primitive.Volume();
@@ -308,64 +371,121 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
           }
         }
       }
-      // A box around the hole, a little larger than it: most of a large piece lies outside it and
-      // stays whole; only what is inside is cut into the hole's cones.
-      Eigen::Vector3d box_lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-      Eigen::Vector3d box_hi = -box_lo;
-      for (const TaggedFace& f : hole_faces) {
-        for (const Eigen::Vector3d& v : f.polygon) {
-          box_lo = box_lo.cwiseMin(v);
-          box_hi = box_hi.cwiseMax(v);
-        }
-      }
-      const double grow = hole.primitive.is_cylindrical() ? 0.5 * hole.primitive.radius
-                                                          : 0.25 * hole.primitive.size.minCoeff();
-      box_lo -= Eigen::Vector3d::Constant(grow);
-      box_hi += Eigen::Vector3d::Constant(grow);
-      std::vector<ConvexPolyhedron> next;
-      for (const ConvexPolyhedron& whole : pieces) {
-        if (Disjoint(whole, hole_faces)) {
-          next.push_back(whole);
-          continue;
-        }
-        ConvexPolyhedron p = whole;
-        {
-          ConvexPolyhedron inside = whole;
-          for (int a = 0; a < 3; ++a) {
-            Eigen::Vector3d n = Eigen::Vector3d::Zero();
-            n[a] = 1;
-            inside =
-                inside.Clipped(n, box_hi[a], internal_tag).Clipped(-n, -box_lo[a], internal_tag);
+      subtract(hole_faces, cells,
+               hole.primitive.is_cylindrical() ? 0.5 * hole.primitive.radius
+                                               : 0.25 * hole.primitive.size.minCoeff());
+    }
+
+    // Mouth chamfers (Primitive::mouth_chamfer): at each mouth where a cylinder-hole opens into
+    // another hole, the frustum of the 45-degree cone is cut too, from radius r c deep in the bore
+    // to r + 2 c as far out in the opening, in the hole's own sectors; its sides are the hole's
+    // side feature.
+    for (int h : holes) {
+      const Component& hole = part.component(h);
+      const double mc = hole.primitive.mouth_chamfer;
+      if (mc <= 0) continue;
+      const RigidTransform X_CsH = host.X_PC.inverse() * hole.X_PC;
+      const int n = SidesOf(options, part, h);
+      const double r = hole.primitive.radius;
+      const double sec = 1.0 / std::cos(kPi / n);
+      for (const HoleMouth& m : ChamferedMouths(part, h)) {
+        const double t_bore = m.z - m.open * mc;
+        const double t_open = m.z + m.open * mc;
+        auto corner = [&](int k, double t) {
+          const double rho = (r + mc + m.open * (t - m.z)) * sec;
+          const double a = 2 * kPi * k / n + kPi / n;
+          return Eigen::Vector3d(rho * std::cos(a), rho * std::sin(a), t);
+        };
+        std::vector<TaggedFace> faces;
+        auto add = [&](std::vector<Eigen::Vector3d> poly_H, const Eigen::Vector3d& out_H, int tag) {
+          TaggedFace f;
+          Eigen::Vector3d nrm = (poly_H[1] - poly_H[0]).cross(poly_H[2] - poly_H[0]).normalized();
+          if (nrm.dot(out_H) < 0) {
+            nrm = -nrm;
+            std::reverse(poly_H.begin(), poly_H.end());
           }
-          if (inside.Volume() < 0.5 * whole.Volume()) {
-            // Keep the parts outside the box whole: outside face i, inside faces 0..i-1.
-            ConvexPolyhedron rest = whole;
-            for (int a = 0; a < 3; ++a) {
-              for (int s = 0; s < 2; ++s) {
-                Eigen::Vector3d n = Eigen::Vector3d::Zero();
-                n[a] = s == 0 ? 1 : -1;
-                const double d = s == 0 ? box_hi[a] : -box_lo[a];
-                ConvexPolyhedron outside = rest.Clipped(-n, -d, internal_tag);
-                if (!outside.empty() && outside.Volume() > options.min_piece_volume_in3)
-                  next.push_back(std::move(outside));
-                rest = rest.Clipped(n, d, internal_tag);
-              }
+          f.normal = X_CsH.RotateVector(nrm);
+          for (const Eigen::Vector3d& p : poly_H) f.polygon.push_back(X_CsH * p);
+          f.offset = f.normal.dot(f.polygon[0]);
+          f.tag = tag;
+          faces.push_back(std::move(f));
+        };
+        for (int k = 0; k < n; ++k) {
+          const double a = 2 * kPi * k / n;
+          add({corner(k - 1, t_bore), corner(k, t_bore), corner(k, t_open), corner(k - 1, t_open)},
+              Eigen::Vector3d(std::cos(a), std::sin(a), 0),
+              new_tag(FaceOrigin{FaceOrigin::Kind::kHole, h, FeatureKind::kSide, k}));
+        }
+        for (double t : {t_bore, t_open}) {
+          std::vector<Eigen::Vector3d> ring;
+          for (int k = 0; k < n; ++k) ring.push_back(corner(k, t));
+          add(ring, Eigen::Vector3d(0, 0, t == t_open ? m.open : -m.open), internal_tag);
+        }
+        // Within a sector the bore's side and the chamfer's face bound one convex piece (the
+        // chamfer turns away from the axis), so a piece of one sector that the frustum meets is cut
+        // at the mouth's plane and its part on the bore's side clipped by its sector's face, with
+        // no piece boundary across the bore at the chamfer's end (where a pin's tip would catch
+        // on it). Other pieces the frustum meets are cut into its cells, as a hole's are.
+        const Eigen::Vector3d c = X_CsH.translation();
+        const Eigen::Vector3d axis = X_CsH.rotation().col(2);
+        const Eigen::Vector3d to_open = m.open * axis;
+        const double mouth_plane = to_open.dot(c) + m.open * m.z;  // to_open . x there
+        // The walls of sector k: the planes through the axis at its two edges, normals outwards.
+        auto walls = [&](int k) {
+          std::array<HalfSpace, 2> w;
+          for (int i = 0; i < 2; ++i) {
+            const double side = i == 0 ? 1.0 : -1.0;
+            const double phi = 2 * kPi * k / n + side * kPi / n;
+            const Eigen::Vector3d t =
+                X_CsH.rotation() * (side * Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0));
+            w[static_cast<std::size_t>(i)] = {t, t.dot(c), -1};
+          }
+          return w;
+        };
+        // A piece within sector k: its part on the opening's side stays, its part on the bore's
+        // side is clipped by the sector's face.
+        std::vector<ConvexPolyhedron> next;
+        auto keep = [&](ConvexPolyhedron p) {
+          if (!p.empty() && p.Volume() > options.min_piece_volume_in3) next.push_back(std::move(p));
+        };
+        auto chamfer = [&](const ConvexPolyhedron& p, int k) {
+          keep(p.Clipped(-to_open, -mouth_plane, internal_tag));
+          const TaggedFace& f = faces[static_cast<std::size_t>(k)];
+          keep(p.Clipped(to_open, mouth_plane, internal_tag).Clipped(-f.normal, -f.offset, f.tag));
+        };
+        for (const ConvexPolyhedron& whole : pieces) {
+          if (Disjoint(whole, faces)) {
+            next.push_back(whole);
+            continue;
+          }
+          // The sector the piece lies in, from its centroid's angle about the hole's axis.
+          const std::vector<Eigen::Vector3d> verts = whole.Vertices();
+          Eigen::Vector3d g = Eigen::Vector3d::Zero();
+          for (const Eigen::Vector3d& v : verts) g += v;
+          g /= static_cast<double>(verts.size());
+          const Eigen::Vector3d g_H = X_CsH.inverse() * g;
+          const double angle = std::atan2(g_H.y(), g_H.x());
+          const int k = ((static_cast<int>(std::lround(angle * n / (2 * kPi))) % n) + n) % n;
+          bool in_sector = true;
+          for (const HalfSpace& wall : walls(k)) {
+            for (const Eigen::Vector3d& v : verts)
+              in_sector = in_sector && wall.normal.dot(v) <= wall.offset + 1e-9;
+          }
+          if (in_sector) {
+            chamfer(whole, k);
+            continue;
+          }
+          // A piece across sectors is cut along their walls first (boundaries along the axis).
+          for (int j = 0; j < n; ++j) {
+            ConvexPolyhedron q = whole;
+            for (const HalfSpace& wall : walls(j)) {
+              if (!q.empty()) q = q.Clipped(wall.normal, wall.offset, internal_tag);
             }
-            p = rest;
-            if (p.empty()) continue;
+            if (!q.empty() && q.Volume() > options.min_piece_volume_in3) chamfer(q, j);
           }
         }
-        for (std::size_t fi = 0; fi < hole_faces.size(); ++fi) {
-          const TaggedFace& f = hole_faces[fi];
-          ConvexPolyhedron q = p.Clipped(-f.normal, -f.offset, f.tag);  // outside face f ...
-          for (const HalfSpace& wall : cells[fi]) {                     // ... within its cell
-            if (q.empty()) break;
-            q = q.Clipped(wall.normal, wall.offset, internal_tag);
-          }
-          if (!q.empty() && q.Volume() > options.min_piece_volume_in3) next.push_back(std::move(q));
-        }
+        pieces = std::move(next);
       }
-      pieces = std::move(next);
     }
 
     for (const ConvexPolyhedron& p : pieces)

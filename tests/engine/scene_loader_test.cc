@@ -168,6 +168,72 @@ TEST(SceneLoaderTest, ChamferedCylinders) {
               7, 73, "chamfer is for solid cylinders");
 }
 
+// A block with a bore along x through a cavity in its middle: the bore's mouths into the cavity
+// are at x = -0.2 and 0.2.
+std::string BlockWithBore(const std::string& chamfer,
+                          const std::string& cavity = "[0.4, 0.3, 0.3], link: {to: X}") {
+  return std::string(kHeader) +
+         "    components:\n"
+         "      - {name: X, type: cuboid, size: [1, 0.4, 0.4]}\n"
+         "      - {name: H, type: cylinder-hole, radius: 0.05, length: 1, " +
+         chamfer +
+         "link: {to: X, angles: [0, pi/2, 0]}}\n"
+         "      - {name: C, type: cuboid-hole, size: " +
+         cavity + "}\n";
+}
+
+TEST(SceneLoaderTest, MouthChamfers) {
+  const SceneModel plain = LoadSceneText(BlockWithBore(""), "inline.yaml");
+  const std::vector<HoleMouth> mouths = InnerMouths(plain.parts[0], 1);
+  ASSERT_EQ(mouths.size(), 2u);
+  EXPECT_NEAR(mouths[0].z, -0.2, 1e-12);
+  EXPECT_EQ(mouths[0].open, 1.0);  // the cavity lies towards +z of the hole
+  EXPECT_NEAR(mouths[0].bore, 0.3, 1e-12);
+  EXPECT_NEAR(mouths[1].z, 0.2, 1e-12);
+  EXPECT_EQ(mouths[1].open, -1.0);
+  EXPECT_TRUE(ChamferedMouths(plain.parts[0], 1).empty());
+
+  const SceneModel all = LoadSceneText(BlockWithBore("mouth_chamfer: 0.02, "), "inline.yaml");
+  EXPECT_EQ(all.parts[0].components[1].primitive.mouth_chamfer, 0.02);
+  EXPECT_EQ(ChamferedMouths(all.parts[0], 1).size(), 2u);
+  // Each chamfer takes off the ring between the cone and the bore: pi (r c^2 + c^3 / 3).
+  auto mass = [](const SceneModel& s) {
+    return s.parts[0].ComputeMass([](const std::string&) { return 1.0; }).mass_kg;
+  };
+  const double ring = kPi * (0.05 * 0.02 * 0.02 + 0.02 * 0.02 * 0.02 / 3) * kCubicCmPerCubicInch /
+                      1000.0;  // kg at 1 g/cm^3
+  EXPECT_NEAR(mass(plain) - mass(all), 2 * ring, 1e-12);
+
+  const SceneModel one =
+      LoadSceneText(BlockWithBore("mouth_chamfer: {size: 0.02, at: [0.2]}, "), "inline.yaml");
+  const std::vector<HoleMouth> chosen = ChamferedMouths(one.parts[0], 1);
+  ASSERT_EQ(chosen.size(), 1u);
+  EXPECT_NEAR(chosen[0].z, 0.2, 1e-12);
+  EXPECT_NEAR(mass(plain) - mass(one), ring, 1e-12);
+  const SceneModel again = LoadSceneText(SaveSceneYaml(one), "saved.yaml");
+  EXPECT_EQ(again.parts[0].components[1].primitive.mouth_chamfer_at,
+            one.parts[0].components[1].primitive.mouth_chamfer_at);
+
+  ExpectError(BlockWithBore("mouth_chamfer: {size: 0.02, at: [0.1]}, "), 7, 98,
+              "no mouth at z 0.1 of the hole (its mouths are at -0.2, 0.2)");
+  ExpectError(BlockWithBore("mouth_chamfer: -0.01, "), 7, 80, "expected a length of 0 or more");
+  ExpectError(BlockWithBore("mouth_chamfer: 0.05, "), 7, 80, "expected less than the radius 0.05");
+  // A cavity 0.03 in from the block's end leaves a bore too short for the chamfer.
+  ExpectError(BlockWithBore("mouth_chamfer: 0.04, ",
+                            "[0.2, 0.3, 0.3], link: {to: X, offset: "
+                            "[0.37, 0, 0]}"),
+              7, 80, "expected less than the bore it opens 0.03 long");
+  ExpectError(std::string(kHeader) +
+                  "    components:\n      - {name: X, type: cuboid, size: [1, 0.4, 0.4]}\n"
+                  "      - {name: H, type: cylinder-hole, radius: 0.05, length: 1, "
+                  "mouth_chamfer: 0.01, link: {to: X, angles: [0, pi/2, 0]}}\n",
+              7, 80, "the hole opens into no other hole of its host");
+  ExpectError(std::string(kHeader) +
+                  "    components: [{name: X, type: cylinder, radius: 0.1, length: 1, "
+                  "mouth_chamfer: 0.01}]\n",
+              5, 83, "(a solid cylinder takes chamfer)");
+}
+
 TEST(SceneLoaderTest, ConstraintErrorsPointIntoTheString) {
   const std::string h = kHeader;
   ExpectError(h + "    components:\n      - {name: X, type: cuboid, size: [1, 1, 1]}\n"

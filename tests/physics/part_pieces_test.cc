@@ -111,6 +111,34 @@ TEST(DecomposeTest, PistonPiecesCoverTheMaterialAndNotTheHoles) {
   EXPECT_TRUE(Covered(pieces, body, Eigen::Vector3d(0, 0, 0.24)));                      // crown
   EXPECT_TRUE(Covered(pieces, body, X_body_hole * Eigen::Vector3d(0.09, 0.0, 0.25)));   // boss
   EXPECT_TRUE(Covered(pieces, body, Eigen::Vector3d(0.0, 0.28, -0.2)));                 // skirt
+  // The far boss's mouth chamfer: c = 0.015 in at z -0.2345 of the pin-hole.
+  EXPECT_EQ(piston.component(piston.FindComponent("PIN-HOLE")).primitive.mouth_chamfer, 0.015);
+  EXPECT_FALSE(Covered(pieces, body, X_body_hole * Eigen::Vector3d(0.0, 0.09, -0.237)));  // ring
+  EXPECT_TRUE(Covered(pieces, body, X_body_hole * Eigen::Vector3d(0.0, 0.09, -0.252)));   // bore
+  EXPECT_TRUE(Covered(pieces, body, X_body_hole * Eigen::Vector3d(0.0, 0.09, 0.237)));    // near
+  // The chamfer's faces are the hole's side, slanted at 45 degrees; no piece boundary crosses the
+  // bore at the chamfer's end.
+  int slanted = 0;
+  const int pin_hole = piston.FindComponent("PIN-HOLE");
+  const Eigen::Vector3d axis_body = X_body_hole.rotation().col(2);
+  for (const CollisionPiece& piece : pieces) {
+    for (const PieceFace& f : piece.faces) {
+      const double along = std::abs(f.normal_C.dot(axis_body));
+      if (f.origin.kind == FaceOrigin::Kind::kHole && f.origin.component == pin_hole &&
+          std::abs(along - std::sqrt(0.5)) < 0.02) {
+        ++slanted;
+        EXPECT_EQ(f.origin.feature, FeatureKind::kSide);
+      }
+      if (f.origin.kind == FaceOrigin::Kind::kInternal && along > 0.999) {
+        for (const Eigen::Vector3d& v : f.polygon_C) {
+          const Eigen::Vector3d q = X_body_hole.inverse() * v;
+          EXPECT_FALSE(std::abs(q.z() + 0.2495) < 1e-6 && q.head<2>().norm() < 0.1)
+              << "a piece boundary across the bore at the chamfer's end";
+        }
+      }
+    }
+  }
+  EXPECT_GE(slanted, opt.sides[static_cast<std::size_t>(pin_hole)]);
   // Total volume: the body's polygon prism minus the holes' (overlapping) volumes, estimated by
   // sampling a grid.
   int inside = 0;
@@ -129,6 +157,17 @@ TEST(DecomposeTest, PistonPiecesCoverTheMaterialAndNotTheHoles) {
           if (!c.primitive.is_hole()) continue;
           const RigidTransform X = piston.component(body).X_PC.inverse() * c.X_PC;
           if (c.primitive.ContainsPoint(X.inverse() * p, 1e-4)) material = false;
+        }
+        // The far boss's mouth chamfer (c = 0.015 at z -0.2345 of the pin-hole, opening towards
+        // +z): the 45-degree cone from r + c at the mouth to r c into the bore.
+        {
+          const Component& ph = piston.component(piston.FindComponent("PIN-HOLE"));
+          const Eigen::Vector3d q = X_body_hole.inverse() * p;
+          const double c = ph.primitive.mouth_chamfer;
+          const double into = -0.2345 - q.z();  // depth into the bore from the mouth
+          const double cone = ph.primitive.radius + c - into - q.head<2>().norm();
+          if (into >= -2e-3 && into <= c + 2e-3 && std::abs(cone) < 2e-3) continue;
+          if (into >= 0 && into <= c && cone > 0) material = false;
         }
         const double rho = p.head<2>().norm();
         if (std::abs(rho - 0.2945) < 2e-3) continue;  // polygon vs circle at the skirt

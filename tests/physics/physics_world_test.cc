@@ -167,7 +167,8 @@ TEST(PhysicsWorldTest, APistonHangingOnAPinStaysPut) {
            {"radius: 0.2345", "radius: 0.17"},
            {"offset: [0, 0.045, -0.05]", "offset: [0, 0.07, -0.05]"},
            {"radius: 0.2345", "radius: 0.17"},
-           {"offset: [0, -0.045, -0.05]", "offset: [0, -0.07, -0.05]"}}) {
+           {"offset: [0, -0.045, -0.05]", "offset: [0, -0.07, -0.05]"},
+           {"at: [-0.2345]", "at: [-0.17]"}}) {
     const std::size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
@@ -191,6 +192,51 @@ TEST(PhysicsWorldTest, APistonHangingOnAPinStaysPut) {
   no_rest.rest_distance_in = 0.0;
   EXPECT_GT(std::abs(PistonWalkOnThePin(shipped, no_rest).x()), 0.004);
   EXPECT_LT(std::abs(PistonWalkOnThePin(shipped, WorldSettings{}).x()), 1e-6);
+}
+
+// The pin pushed along the piston's pin-hole from the near boss across the cavity with `force_n`
+// for half a second: how far its leading end gets, along the hole from its center (the far boss's
+// cavity mouth is at -0.2345, its bore beyond). A free pin so pushed that enters the bore runs on
+// through it.
+double PinTipAfterPush(const SceneModel& s, double force_n) {
+  PhysicsWorld w(s, WorldSettings{});
+  const Part& p = s.part(s.FindPart("PISTON"));
+  const Component& hole = p.component(p.FindComponent("PIN-HOLE"));
+  // The piston crown down, fixed, its pin-hole along T's x, centered at (0, 0, 1).
+  const Eigen::Matrix3d crown_down = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).matrix();
+  const Eigen::Vector3d hole_T(0, 0, 1);
+  w.SetKind(w.AddPart(s.FindPart("PISTON"),
+                      RigidTransform(crown_down, hole_T - crown_down * hole.X_PC.translation())),
+            BodyKind::kKinematic);
+  // The pin in the near boss, its tip 0.0345 in short of the far mouth: its weight, off the boss,
+  // tips it down in the boss's clearance (2 x 0.0005 / 0.06 rad, 0.008 in at the far mouth).
+  const Eigen::Matrix3d along_x = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
+  const BodyId pin =
+      w.AddPart(s.FindPart("PISTON-PIN"), RigidTransform(along_x, Eigen::Vector3d(0.075, 0, 1)));
+  w.SetSleepAllowed(pin, false);  // pushed, as the jaw pushes it
+  StepFor(&w, 0.3);
+  double furthest = 0.0;
+  const long n = std::lround(0.5 / w.settings().time_step_s);
+  for (long i = 0; i < n; ++i) {
+    w.ApplyForce(pin, Eigen::Vector3d(-force_n, 0, 0));
+    w.Step();
+    furthest = std::min(furthest, w.Pose(pin).translation().x() - 0.275);
+  }
+  return furthest;
+}
+
+TEST(PhysicsWorldTest, TheFarBossChamferLeadsTheDroopingPinIn) {
+  // Shipped: the far boss's cavity mouth is chamfered 0.015 in x 45 deg, and the pin's drooping
+  // tip, pushed with 0.02 N, rides up it into the bore.
+  const std::string dir = std::string(LAMA_SOURCE_DIR) + "/scenes";
+  const SceneModel shipped = LoadScene(dir + "/enya15_parts.yaml");
+  EXPECT_LT(PinTipAfterPush(shipped, 0.02), -0.2345 - 0.015 - 0.01);
+  // Sharp, it stops on the boss's face below the bore.
+  SceneModel sharp = shipped;
+  Part& piston = sharp.parts[static_cast<std::size_t>(sharp.FindPart("PISTON"))];
+  piston.components[static_cast<std::size_t>(piston.FindComponent("PIN-HOLE"))]
+      .primitive.mouth_chamfer = 0.0;
+  EXPECT_GT(PinTipAfterPush(sharp, 0.02), -0.2345 - 0.001);
 }
 
 TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
