@@ -119,6 +119,12 @@ lama_test(pickplace_cli_test LABEL pickplace
   SOURCES pickplace/cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(pickplace_cli_test lama)
+# The whole piston plan compiled and executed under noise (issue #7): about 70 s in a release
+# build, labelled slow.
+lama_test(e2e_piston_assembly_test LABEL slow
+  SOURCES e2e/piston_assembly_test.cc
+  DEPS lama_cli_runner nlohmann_json::nlohmann_json)
+add_dependencies(e2e_piston_assembly_test lama)
 # The feedback planner (issue #7): qualitative simulation, code generation, lama compile.
 lama_test(feedback_compile_test LABEL feedback LABELS e2e
   SOURCES feedback/compile_test.cc

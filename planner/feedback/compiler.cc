@@ -32,6 +32,7 @@ std::string_view Channel(Axis a) {
 
 // The threshold expression: a parameter, as a torque at the arm for rotations.
 std::string Threshold(const PlannedMotion& m) {
+  if (m.guard_force_n > 0) return fmt::format("{:.2f}", m.guard_force_n);
   if (m.axis == Axis::kRZ)
     return fmt::format("(* \"{}\" {} 0.0254)", m.guard_parameter, Num(m.torque_arm_in));
   return fmt::format("\"{}\"", m.guard_parameter);
@@ -255,6 +256,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                               : m.with    ? "WITH"
                                           : "WHILE"},
                      {"parameter", m.unguarded ? "" : m.guard_parameter}};
+      if (m.guard_force_n > 0) mj["guard"]["threshold_n"] = std::round(m.guard_force_n * 100) / 100;
       if (m.step > 0) mj["step"] = m.step;  // repeated in steps: judged by its last execution
       mj["expected_termination"] = m.expected_termination;
       mj["must_contact"] = m.must_contact;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/common/error.h"
@@ -205,6 +206,71 @@ std::optional<SlidingResistance> HangingResistance(const Scenario& scenario, int
         "(1 + 2 d / t) = {:.3g} x {:.3g} N x (1 + 2 x {:.4g} / {:.4g}) = {:.3g} N",
         p.name, pin.part_name, comp.name, mu, w, d, t, r.force_n);
     return r;
+  }
+  return std::nullopt;
+}
+
+std::optional<HangingTilt> TiltOnClampedPin(const SceneModel& scene, int part) {
+  const Placement* pl = scene.PlacementOf(part);
+  if (pl == nullptr || pl->frame != PlacementFrame::kTable) return std::nullopt;
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(scene);
+  const RigidTransform& X_WP = poses.X_WP[static_cast<std::size_t>(part)];
+  const Part& p = scene.part(part);
+  for (int q = 0; q < static_cast<int>(scene.parts.size()); ++q) {
+    const Placement* qpl = scene.PlacementOf(q);
+    if (q == part || qpl == nullptr || qpl->frame != PlacementFrame::kVise) continue;
+    const Part& pin_part = scene.part(q);
+    for (const Component& pin : pin_part.components) {
+      if (pin.primitive.type != PrimitiveType::kCylinder) continue;
+      const RigidTransform X_WC = poses.X_WP[static_cast<std::size_t>(q)] * pin.X_PC;
+      const Eigen::Vector3d a = X_WC.rotation().col(2);
+      if (std::abs(a.z()) > 1e-6) continue;
+      const Eigen::Vector3d c0 = X_WC.translation();
+      for (int hi = 0; hi < static_cast<int>(p.components.size()); ++hi) {
+        const Component& hole = p.component(hi);
+        if (hole.primitive.type != PrimitiveType::kCylinderHole) continue;
+        const RigidTransform X_WH = X_WP * hole.X_PC;
+        const Eigen::Vector3d h = X_WH.rotation().col(2);
+        const Eigen::Vector3d off = X_WH.translation() - c0;
+        const double gap = hole.primitive.radius - pin.primitive.radius;
+        if (gap <= 0 || std::abs(std::abs(h.dot(a)) - 1) > 1e-6 ||
+            (off - off.dot(a) * a).norm() > gap + 1e-6)
+          continue;
+        // The bores: the hole's length less the cavities it crosses, which lie beyond a mouth on
+        // its open side.
+        std::vector<HoleMouth> mouths = InnerMouths(p, hi);
+        std::sort(mouths.begin(), mouths.end(),
+                  [](const HoleMouth& x, const HoleMouth& y) { return x.z < y.z; });
+        std::vector<std::pair<double, double>> bores;
+        double from = -0.5 * hole.primitive.length;
+        bool in_bore = mouths.empty() || mouths.front().open > 0;
+        for (const HoleMouth& m : mouths) {
+          if (in_bore && m.open > 0) bores.emplace_back(from, m.z);
+          from = m.z;
+          in_bore = m.open < 0;
+        }
+        if (in_bore) bores.emplace_back(from, 0.5 * hole.primitive.length);
+        // The length of the bores the pin fills, along a (hole z maps to s + sign z).
+        const double s = off.dot(a);
+        const double sign = h.dot(a) > 0 ? 1.0 : -1.0;
+        double t = 0.0;
+        for (const auto& [lo, up] : bores) {
+          const double a0 =
+              std::max(-0.5 * pin.primitive.length, s + std::min(sign * lo, sign * up));
+          const double a1 =
+              std::min(0.5 * pin.primitive.length, s + std::max(sign * lo, sign * up));
+          if (a1 > a0) t += a1 - a0;
+        }
+        if (t <= 1e-9) continue;
+        HangingTilt out;
+        out.angle = 2 * gap / t;
+        out.explanation = fmt::format(
+            "[{}] hung on [{}] clamped in the vise by its {}, turned by 2 x clearance / bearing = "
+            "2 x {:.4g} / {:.4g} = {:.4g} rad",
+            p.name, pin_part.name, hole.name, gap, t, out.angle);
+        return out;
+      }
+    }
   }
   return std::nullopt;
 }

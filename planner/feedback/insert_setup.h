@@ -87,6 +87,16 @@ struct SlidingResistance {
   double force_n = 0.0;
   std::string explanation;
 };
+// How `part` hangs on a horizontal pin clamped in the vise by one of its holes: its weight, off
+// the length t the pin bears on in the hole's bores (not where the hole crosses a cavity of the
+// part, InnerMouths), turns it down by the clearance until the bores bear on the pin at two edges:
+// by 2 (R - r) / t. nullopt when the part hangs on no clamped pin that way.
+struct HangingTilt {
+  double angle = 0.0;  // rad
+  std::string explanation;
+};
+std::optional<HangingTilt> TiltOnClampedPin(const SceneModel& scene, int part);
+
 std::optional<SlidingResistance> HangingResistance(const Scenario& scenario, int part,
                                                    const CylinderFeature& pin);
 

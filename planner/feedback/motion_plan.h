@@ -68,6 +68,7 @@ struct PlannedMotion {
   // The guard: WHILE (channel < threshold) in the motion's direction, or a WITH goal + servos.
   bool with = false;
   std::string guard_parameter;      // "detect-contact", "emergency-stop", "inserting-force", ...
+  double guard_force_n = 0.0;       // > 0: the threshold is this force, computed (N), no parameter
   double torque_arm_in = 0.0;       // RZ: the guard force acts this far from the axis (in)
   std::vector<std::string> servos;  // WITH: "(YFORCE = 0.)", ...
   // WHILE: further tests AND-ed with the guard, for contacts that push along another axis than the

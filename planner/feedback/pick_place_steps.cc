@@ -503,6 +503,8 @@ StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const Assembl
       c->opening, tol));
   out.motions.push_back(std::move(close));
 
+  // A part grasped as it hangs on a pin clamped in the vise is held turned by its tilt there.
+  const std::optional<HangingTilt> tilt = TiltOnClampedPin(state->scene, part);
   // The part is in the hand.
   state->SetHand(X_WH, c->opening);
   state->held.part = part;
@@ -510,6 +512,8 @@ StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const Assembl
   state->held.uncertainty = GraspUncertainty(*pl, robot, c->gset.gset.kind);
   state->held.gset =
       fmt::format("{} of {}", ToString(c->gset.gset.kind), c->gset.gset.component_name);
+  state->held.hang_tilt = tilt ? tilt->angle : 0.0;
+  state->held.hang_why = tilt ? tilt->explanation : std::string();
   out.info = {{"grasp", state->held.gset},
               {"opening", c->opening},
               {"hand", {X_WH.translation().x(), X_WH.translation().y(), X_WH.translation().z()}},
@@ -1007,8 +1011,72 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
                   "push's depth {:.4g}); a stop before means it jammed",
                   pp.name, d, hole.part_name, hole.component_name, std::abs(o), free_play,
                   hole.part_name, Num(seated), u_end + u_depth, u_end, u_depth)));
+  // Grasped as it hung tilted on the clamped pin, the held part is turned in the fingers about
+  // their closing direction: its rim meets the face before its side, and the peg stands out by
+  // that. Pressed on with the force that turns it in the fingers - their friction, 2 mu F at the
+  // patch's radius (w + h) / 6 (physics.md, Grasping), over the rim's lever from the patch - it
+  // squares against the face.
+  double pressed = seated;
+  if (state->held.hang_tilt > 0) {
+    const HandModel& hm = robot.hand;
+    const Part& held_part = state->scene.part(state->held.part);
+    const auto [lo_P, hi_P] = held_part.BoundingBox();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d corner((i & 1) ? hi_P.x() : lo_P.x(), (i & 2) ? hi_P.y() : lo_P.y(),
+                                   (i & 4) ? hi_P.z() : lo_P.z());
+      const Eigen::Vector3d c_H = state->held.X_HP * corner;
+      lo = lo.cwiseMin(c_H);
+      hi = hi.cwiseMax(c_H);
+    }
+    const double w = std::max(
+        std::min(hi.y(), hm.finger_size.y() / 2) - std::max(lo.y(), -hm.finger_size.y() / 2), 1e-3);
+    const double z0 = std::max(lo.z(), 0.0);
+    const double z1 = std::min(hi.z(), hm.finger_size.z());
+    const double h = std::max(z1 - z0, 1e-3);
+    const double mu_f = state->scene.Friction(hm.material, held_part.material);
+    const double turn_nin = 2 * mu_f * hm.grip_force_n * (w + h) / 6;  // N in
+    // It hung low on the side away from the peg's protruding end (its weight is beyond the
+    // bearing, the peg sticks out before it), so its bottom leans towards the face: the face
+    // meets it as low as both reach - its lower rim, or the jaws' bottom edge, half their height
+    // below the peg's end - below the patch's middle.
+    const double lowest = std::max(lo.z(), end_H.z() - 0.5 * v.jaw_size.z());
+    const double lever = 0.5 * (z0 + z1) - lowest;
+    // Twice that: with 1.25 x it turned the piston 0.003 of its 0.016 rad before the force rose
+    // past the guard (measured, without noise); the grip's patch and the face's friction are
+    // only modelled.
+    constexpr double kMargin = 2.0;
+    const double force = kMargin * turn_nin / std::max(lever, 1e-3);
+    const double stop = robot.Parameter("emergency-stop").value_or(0.0);
+    if (force < stop) {
+      const double squared = seated + toward * state->held.hang_tilt * lever;
+      const double press_end = squared + toward * (u_end + u_depth + 2 * res);
+      PlannedMotion sq = GuardedMove(
+          step, label + "/SQUARE", axis, seated, press_end, "",
+          DesiredContact(FeatureName{hole.part_name, "*", "*"}, face, 0.5 * (seated + squared),
+                         0.5 * std::abs(squared - seated) + u_end + u_depth),
+          policy,
+          fmt::format(
+              "press on to {:.3g} N, {:.3g} x what turns [{}] in the fingers: 2 mu F (w + h) "
+              "/ 6 = 2 x {:.3g} x {:.3g} N x ({:.3g} + {:.3g}) / 6 = {:.3g} N in over the "
+              "lever {:.3g} in down to where the face meets it: {}; it squares against the face, "
+              "the hand "
+              "going on up to the tilt times that lever, {:.4g} in",
+              force, kMargin, held_part.name, mu_f, hm.grip_force_n, w, h, turn_nin, lever,
+              state->held.hang_why, state->held.hang_tilt * lever));
+      sq.guard_force_n = force;
+      out.motions.push_back(std::move(sq));
+      pressed = squared;
+    } else {
+      out.notes.push_back(fmt::format(
+          "Not squared against the jaws: turning [{}] in the fingers needs {:.3g} N, not below "
+          "the emergency stop {:.3g} N ({}).",
+          held_part.name, force, stop, state->held.hang_why));
+    }
+  }
   const double back = seated - toward * (0.05 + u_end + u_depth);
-  out.motions.push_back(Move(step, label + "/BACK-OFF", axis, seated, back, policy,
+  out.motions.push_back(Move(step, label + "/BACK-OFF", axis, pressed, back, policy,
                              fmt::format("back off to {}: clear of the face", Num(back))));
   // The state: the peg in the hole, flush with its mouth; the hand backed off.
   const Eigen::Vector3d a_H = X_WH.rotation().transpose() * a;

@@ -32,6 +32,10 @@ struct HeldGrasp {
   RigidTransform X_HP;               // nominal pose of the part in the hand
   PlacementUncertainty uncertainty;  // of that pose (V.2.1)
   std::string gset;                  // "LGSET[3] of PIN", for comments
+  // Grasped as it hung tilted on a pin clamped in the vise (TiltOnClampedPin): it may be turned
+  // this much in the fingers about their closing direction (rad), with why.
+  double hang_tilt = 0.0;
+  std::string hang_why;
   // Parts that go with it, fitted on it or into it (the pin in the piston, the rod on the pin,
   // once REMOVE-FROM-VISE lifts them out together), and their nominal poses in the hand.
   std::vector<std::pair<int, RigidTransform>> carried;

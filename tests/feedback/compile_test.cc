@@ -635,6 +635,39 @@ double ContactCenter(const CompileResult& r, const std::string& label) {
 // piston, the piston with both out of the vise, the pin pushed home against the closed jaws. The
 // push goes as far as the pin sticks out of the piston: its length less the partial insertion's
 // depth (from a standoff the same for both), a number that follows the plan's PARTLY.
+// The piston, grasped as it hung on the clamped pin, is tilted in the fingers by 2 x clearance /
+// the 0.06 in boss the pin bears on: PUSH-INTO's SQUARE presses it square against the jaws with
+// twice the force that turns it in the fingers (2 mu F (w + h) / 6 over the lever down to the
+// jaws' bottom edge), and the hand may go on by the tilt times that lever.
+TEST(FeedbackPickPlaceTest, ThePushSquaresThePistonHeldTilted) {
+  auto square = [](const std::string& path) {
+    const CompileResult r = CompileFile(path);
+    for (const nlohmann::json& op : r.predictions.at("operations"))
+      for (const nlohmann::json& m : op.at("motions"))
+        if (m.at("label") == "PUSH-INTO/PISTON-PIN/SQUARE") return m;
+    ADD_FAILURE() << "no SQUARE in " << path;
+    return nlohmann::json();
+  };
+  const nlohmann::json m = square(Src("scenarios/piston_assembly.yaml"));
+  ASSERT_FALSE(m.is_null());
+  // 2 x (2 x 0.9 x 15 N x (0.3 + 0.063) / 6) / 0.418 in: the patch is the piston's top 0.063 in in
+  // the fingers, the jaws' bottom edge 0.2 in below the pin's end.
+  EXPECT_NEAR(m.at("guard").at("threshold_n").get<double>(), 7.81, 0.01);
+  EXPECT_TRUE(m.at("must_contact").get<bool>());
+  EXPECT_EQ(m.at("expected_termination"), "FORCE");
+  // A looser pin (clearance 0.0007 in instead of 0.0005): the piston hangs tilted more and the
+  // squaring may travel further, by the difference of the tilts times the lever.
+  const nlohmann::json loose = square(
+      VariantScenario("loose_pin", {{"radius: 0.0805      # [T]", "radius: 0.0803      # [T]"}},
+                      "piston_assembly.yaml"));
+  ASSERT_FALSE(loose.is_null());
+  auto width = [](const nlohmann::json& j) {
+    const nlohmann::json& range = j.at("contacts").at(0).at("axis_range");
+    return range[1].get<double>() - range[0].get<double>();
+  };
+  EXPECT_NEAR(width(loose) - width(m), (2 * 0.0007 / 0.06 - 2 * 0.0005 / 0.06) * 0.418, 2e-4);
+}
+
 TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
   const Scenario s = LoadScenario(Src("scenarios/piston_assembly.yaml"));
   const double pin_length =
