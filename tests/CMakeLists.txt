@@ -120,8 +120,8 @@ lama_test(pickplace_cli_test LABEL pickplace
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(pickplace_cli_test lama)
 # The whole piston plan compiled and executed under noise (issue #7): about 70 s in a release
-# build, labelled slow.
-lama_test(e2e_piston_assembly_test LABEL slow
+# build, so slow too (not run under the sanitizers).
+lama_test(e2e_piston_assembly_test LABEL feedback LABELS slow e2e
   SOURCES e2e/piston_assembly_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_piston_assembly_test lama)

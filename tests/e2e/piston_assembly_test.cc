@@ -1,6 +1,6 @@
 // The whole piston assembly (issue #7): Fig 1.8's plan compiled by the feedback planner and run in
 // the simulator with `lama exec`, under default noise, meets the scenario's goal on the true final
-// poses. About 35 s a seed in a release build: labelled slow.
+// poses. About 35 s a seed in a release build: labelled feedback and slow.
 
 #include <gtest/gtest.h>
 
