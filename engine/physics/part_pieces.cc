@@ -139,6 +139,21 @@ bool Disjoint(const ConvexPolyhedron& piece, const std::vector<TaggedFace>& hole
   return false;
 }
 
+// The walls of sector k of a cylinder-hole's n (H in C: X_CsH): the planes through its axis at
+// angles theta_k +- pi/n, their normals pointing out of the sector.
+std::array<HalfSpace, 2> SectorWalls(const RigidTransform& X_CsH, int n, int k) {
+  std::array<HalfSpace, 2> w;
+  const Eigen::Vector3d c = X_CsH.translation();
+  for (int i = 0; i < 2; ++i) {
+    const double side = i == 0 ? 1.0 : -1.0;
+    const double phi = 2 * kPi * k / n + side * kPi / n;
+    const Eigen::Vector3d t =
+        X_CsH.rotation() * (side * Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0));
+    w[static_cast<std::size_t>(i)] = {t, t.dot(c), -1};
+  }
+  return w;
+}
+
 // A convex piece of component `component`, each face with its origin (`origins`, by tag).
 CollisionPiece HullPiece(const ConvexPolyhedron& p, int component, const RigidTransform& X_PC,
                          const std::vector<FaceOrigin>& origins) {
@@ -346,13 +361,7 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
           std::vector<HalfSpace>& cell = cells[static_cast<std::size_t>(k)];
           cell.push_back({axis, axis.dot(c) + half, -1});
           cell.push_back({-axis, -axis.dot(c) + half, -1});
-          for (double side : {1.0, -1.0}) {
-            // The boundary at angle theta_k +- pi/n, its normal pointing out of sector k.
-            const double phi = 2 * kPi * k / n + side * kPi / n;
-            const Eigen::Vector3d t_H = side * Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0);
-            const Eigen::Vector3d t = X_CsH.rotation() * t_H;
-            cell.push_back({t, t.dot(c), -1});
-          }
+          for (const HalfSpace& wall : SectorWalls(X_CsH, n, k)) cell.push_back(wall);
         }
       } else {
         for (std::size_t fi = 0; fi < hole_faces.size(); ++fi) {
@@ -430,18 +439,7 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
         const Eigen::Vector3d axis = X_CsH.rotation().col(2);
         const Eigen::Vector3d to_open = m.open * axis;
         const double mouth_plane = to_open.dot(c) + m.open * m.z;  // to_open . x there
-        // The walls of sector k: the planes through the axis at its two edges, normals outwards.
-        auto walls = [&](int k) {
-          std::array<HalfSpace, 2> w;
-          for (int i = 0; i < 2; ++i) {
-            const double side = i == 0 ? 1.0 : -1.0;
-            const double phi = 2 * kPi * k / n + side * kPi / n;
-            const Eigen::Vector3d t =
-                X_CsH.rotation() * (side * Eigen::Vector3d(-std::sin(phi), std::cos(phi), 0));
-            w[static_cast<std::size_t>(i)] = {t, t.dot(c), -1};
-          }
-          return w;
-        };
+        auto walls = [&](int k) { return SectorWalls(X_CsH, n, k); };
         // A piece within sector k: its part on the opening's side stays, its part on the bore's
         // side is clipped by the sector's face.
         std::vector<ConvexPolyhedron> next;
