@@ -119,8 +119,9 @@ lama_test(pickplace_cli_test LABEL pickplace
   SOURCES pickplace/cli_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(pickplace_cli_test lama)
-# The whole piston plan compiled and executed under noise (issue #7): about 70 s in a release
-# build, so slow too (not run under the sanitizers).
+# The whole piston plan compiled and executed under noise (issues #7 and #9: lama exec on two seeds,
+# lama run on ten, four faults): about 3 min of CPU in a release build, so slow too (not run under
+# the sanitizers).
 lama_test(e2e_piston_assembly_test LABEL feedback LABELS slow e2e
   SOURCES e2e/piston_assembly_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)

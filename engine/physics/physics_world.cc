@@ -371,9 +371,10 @@ struct PhysicsWorld::Impl {
         continue;
       }
       const btTransform& X = rb->getWorldTransform();
+      // The shortest angle: q and -q are one rotation, and getAngle() gives 2 pi - a for -q.
       const btQuaternion turn = b.rest_anchor.getRotation().inverse() * X.getRotation();
       if (b.rest_since < 0 || (X.getOrigin() - b.rest_anchor.getOrigin()).length() > reach ||
-          turn.getAngle() > settings.rest_turn_rad) {
+          turn.getAngleShortestPath() > settings.rest_turn_rad) {
         b.rest_anchor = X;
         b.rest_since = time;
       } else if (time - b.rest_since >= settings.sleep_after_s) {

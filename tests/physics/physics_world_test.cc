@@ -133,7 +133,10 @@ std::string ReadTextFile(const std::string& path) {
   return ss.str();
 }
 
-Eigen::Vector2d PistonWalkOnThePin(const SceneModel& s, const WorldSettings& settings) {
+// `turned_about`: the axis the piston is turned half a turn about to put its crown down (x or y;
+// the plan's turn is about y).
+Eigen::Vector2d PistonWalkOnThePin(const SceneModel& s, const WorldSettings& settings,
+                                   const Eigen::Vector3d& turned_about = Eigen::Vector3d::UnitX()) {
   PhysicsWorld w(s, settings);
   const int pin = s.FindPart("PISTON-PIN");
   const Part& p = s.part(s.FindPart("PISTON"));
@@ -145,7 +148,7 @@ Eigen::Vector2d PistonWalkOnThePin(const SceneModel& s, const WorldSettings& set
   // The piston crown down, as the plan holds it, its pin-hole 0.25 in onto the pin and resting on
   // the pin's top.
   const double clearance = hole.primitive.radius - s.part(pin).component(0).primitive.radius;
-  const Eigen::Matrix3d crown_down = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).matrix();
+  const Eigen::Matrix3d crown_down = Eigen::AngleAxisd(kPi, turned_about).matrix();
   const Eigen::Vector3d hole_T(0.275 - 0.25 + hole.primitive.length / 2, 0, 1 - clearance);
   const BodyId body =
       w.AddPart(s.FindPart("PISTON"),
@@ -192,6 +195,10 @@ TEST(PhysicsWorldTest, APistonHangingOnAPinStaysPut) {
   no_rest.rest_distance_in = 0.0;
   EXPECT_GT(std::abs(PistonWalkOnThePin(shipped, no_rest).x()), 0.004);
   EXPECT_LT(std::abs(PistonWalkOnThePin(shipped, WorldSettings{}).x()), 1e-6);
+  // Turned about y, as the plan holds it, its rocking about y flips the sign of its quaternion
+  // (q and -q are one rotation): the rest rule measures the shortest turn, so it rests as well.
+  EXPECT_LT(std::abs(PistonWalkOnThePin(shipped, WorldSettings{}, Eigen::Vector3d::UnitY()).x()),
+            1e-6);
 }
 
 // The pin pushed along the piston's pin-hole from the near boss across the cavity with `force_n`
