@@ -7,6 +7,7 @@ lama_test(geometry_test LABEL engine
   DEPS lama_geometry lama_model)
 lama_test(model_test LABEL engine
   SOURCES engine/scene_loader_test.cc engine/placement_test.cc engine/goal_test.cc
+          engine/atomic_file_test.cc
   DEPS lama_model lama_goal)
 lama_test(reader_test LABEL llama
   SOURCES llama/reader_test.cc

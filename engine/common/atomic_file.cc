@@ -1,6 +1,7 @@
 #include "engine/common/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,6 +14,19 @@
 #include "engine/common/error.h"
 
 namespace lama {
+namespace {
+
+// The process's file-creation mask, read once: umask() can only be read by setting it.
+mode_t CreationMask() {
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
+}
+
+}  // namespace
 
 void WriteFileAtomically(const std::string& path, const std::string& contents) {
   namespace fs = std::filesystem;
@@ -27,6 +41,9 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw InputError(SourceLocation{path, 0, 0},
                      std::string("cannot write file: ") + std::strerror(errno));
   }
+  // mkstemp creates the file 0600; a results file gets the mode any new file would (0666 less the
+  // umask), so that reports can be shared and served.
+  ::fchmod(fd, 0666 & ~CreationMask());
   std::size_t done = 0;
   while (done < contents.size()) {
     const ssize_t n = ::write(fd, contents.data() + done, contents.size() - done);
