@@ -24,7 +24,7 @@ target_link_libraries(spatial_bench PRIVATE lama_options lama_constraint_ranges 
 target_compile_definitions(spatial_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # A whole lama run, wall time and simulated time per wall second (issue #9: goal >= 50).
 add_executable(run_bench run_bench.cc)
-target_link_libraries(run_bench PRIVATE lama_run_pipeline benchmark::benchmark)
+target_link_libraries(run_bench PRIVATE lama_run_pipeline lama_feedback benchmark::benchmark)
 target_include_directories(run_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(run_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The grasp-set method against generate-and-test on Fig 4.20 (issue #6, thesis IV.1.1).
