@@ -55,24 +55,6 @@ RigidTransform HandFrame(double x, double y, double z, double rz) {
 }
 
 // Bounding box of a part's solids in frame F, given X_FP.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> BoxInFrame(const Part& part,
-                                                       const RigidTransform& X_FP) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d hi = -lo;
-  for (const Component& c : part.components) {
-    if (c.primitive.is_hole()) continue;
-    const Eigen::Vector3d h = c.primitive.HalfExtents();
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector3d p_C(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(),
-                                i & 4 ? h.z() : -h.z());
-      const Eigen::Vector3d p = X_FP * (c.X_PC * p_C);
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-  }
-  return {lo, hi};
-}
-
 }  // namespace
 
 // A motion in progress.
@@ -397,23 +379,16 @@ void SimulatedLittleRobot::GripPart(int part, double width) {
   const RigidTransform X_TH = HandPose();
   const RigidTransform X_TP = world_->Pose(body);
   X_HP_at_grip_ = X_TH.inverse() * X_TP;
-  auto [lo, hi] = BoxInFrame(scene_.part(part), X_HP_at_grip_);
-  const double y0 = std::max(lo.y(), -hm.finger_size.y() / 2);
-  const double y1 = std::min(hi.y(), hm.finger_size.y() / 2);
-  const double z0 = std::max(lo.z(), 0.0);
-  const double z1 = std::min(hi.z(), hm.finger_size.z());
-  const double w = std::max(y1 - y0, 1e-3);
-  const double h = std::max(z1 - z0, 1e-3);
-  const Eigen::Vector3d center_H(0.0, (y0 + y1) / 2, (z0 + z1) / 2);
+  const FingerPatch patch = FingerPatchOf(hm, scene_.part(part), X_HP_at_grip_);
+  const Eigen::Vector3d center_H = patch.center_H();
   // Each finger presses with the grip force; friction gives mu times that per finger along the
-  // faces, and about the closing direction mu times it at the patch's mean radius, about
-  // (w + h) / 6 for a uniformly pressed rectangle.
+  // faces, and about the closing direction the patch's turning torque.
   const Part& p = scene_.part(part);
   const double mu = options_.friction_scale * scene_.Friction(hm.material, p.material);
   const double normal = hm.grip_force_n * options_.grip_scale;
   physics::GripLimits limits;
   limits.force_n = 2.0 * mu * normal;
-  limits.torque_nm = 2.0 * mu * normal * (w + h) / 6.0 * kMetersPerInch;
+  limits.torque_nm = patch.TurningTorque(mu, normal) * kMetersPerInch;
   grip_limits_ = limits;
   grip_center_H_ = center_H;
   grip_joint_ = world_->AddGrip(hand_, body, X_TH * RigidTransform(center_H), limits);

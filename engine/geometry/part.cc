@@ -189,47 +189,70 @@ MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_
   others.insert(others.end(), siblings.begin(), siblings.end());
   std::vector<RigidTransform> X_other_hole;
   for (const Component* o : others) X_other_hole.push_back(o->X_PC.inverse() * h.X_PC);
-  const double cell = std::sqrt(4.0 * e.x() * e.y()) / std::max(cells_per_axis, 2);
-  const int nx = std::max(2, static_cast<int>(std::ceil(2.0 * e.x() / cell)));
-  const int ny = std::max(2, static_cast<int>(std::ceil(2.0 * e.y() / cell)));
-  const double dA = (2.0 * e.x() / nx) * (2.0 * e.y() / ny);
+  // Columns over the hole's cross-section, each standing for the area dA: on a cylinder, rings of
+  // equal area cut into equal sectors, whose cells tile the disc exactly (a square grid's cells
+  // along the circle would miss or add up to a percent of it: 0.08 g of the piston's 5.9); on a
+  // cuboid, a grid of equal rectangles.
+  std::vector<Eigen::Vector2d> columns;
+  double dA = 0.0;
+  if (h.primitive.is_cylindrical()) {
+    const int rings = std::max(2, cells_per_axis / 2);
+    const int sectors = std::max(8, static_cast<int>(std::ceil(kPi * cells_per_axis / 2)));
+    const double R = h.primitive.radius;
+    dA = kPi * R * R / (rings * sectors);
+    for (int i = 0; i < rings; ++i) {
+      const double r = R * std::sqrt((i + 0.5) / rings);
+      for (int j = 0; j < sectors; ++j) {
+        const double a = (j + 0.5) * 2.0 * kPi / sectors;
+        columns.emplace_back(r * std::cos(a), r * std::sin(a));
+      }
+    }
+  } else {
+    const double cell = std::sqrt(4.0 * e.x() * e.y()) / std::max(cells_per_axis, 2);
+    const int nx = std::max(2, static_cast<int>(std::ceil(2.0 * e.x() / cell)));
+    const int ny = std::max(2, static_cast<int>(std::ceil(2.0 * e.y() / cell)));
+    dA = (2.0 * e.x() / nx) * (2.0 * e.y() / ny);
+    for (int i = 0; i < nx; ++i) {
+      for (int j = 0; j < ny; ++j) {
+        columns.emplace_back(-e.x() + (i + 0.5) * 2.0 * e.x() / nx,
+                             -e.y() + (j + 0.5) * 2.0 * e.y() / ny);
+      }
+    }
+  }
   double w_sum = 0.0;                                // sum of w dz (times dA, the cell's area)
   Eigen::Vector3d first = Eigen::Vector3d::Zero();   // of w x dz, x in the hole's frame
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();  // of w x x^T dz
   std::vector<std::pair<double, double>> in(others.size());
   std::vector<double> cuts;
-  for (int i = 0; i < nx; ++i) {
-    for (int j = 0; j < ny; ++j) {
-      const double x = -e.x() + (i + 0.5) * 2.0 * e.x() / nx;
-      const double y = -e.y() + (j + 0.5) * 2.0 * e.y() / ny;
-      if (!h.primitive.ContainsPoint(Eigen::Vector3d(x, y, 0.0))) continue;
-      cuts = {-e.z(), e.z()};
-      for (std::size_t o = 0; o < others.size(); ++o) {
-        const Eigen::Vector3d p0 = X_other_hole[o] * Eigen::Vector3d(x, y, 0.0);
-        const Eigen::Vector3d dir = X_other_hole[o].rotation().col(2);
-        in[o] = LineInterval(others[o]->primitive, p0, dir);
-        for (const double t : {in[o].first, in[o].second}) {
-          if (t > -e.z() && t < e.z()) cuts.push_back(t);
-        }
+  for (const Eigen::Vector2d& column : columns) {
+    const double x = column.x();
+    const double y = column.y();
+    cuts = {-e.z(), e.z()};
+    for (std::size_t o = 0; o < others.size(); ++o) {
+      const Eigen::Vector3d p0 = X_other_hole[o] * Eigen::Vector3d(x, y, 0.0);
+      const Eigen::Vector3d dir = X_other_hole[o].rotation().col(2);
+      in[o] = LineInterval(others[o]->primitive, p0, dir);
+      for (const double t : {in[o].first, in[o].second}) {
+        if (t > -e.z() && t < e.z()) cuts.push_back(t);
       }
-      std::sort(cuts.begin(), cuts.end());
-      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-        const double t0 = cuts[k], t1 = cuts[k + 1];
-        if (t1 <= t0) continue;
-        const double mid = 0.5 * (t0 + t1);
-        auto in_other = [&](std::size_t o) { return in[o].first <= mid && mid <= in[o].second; };
-        int holes = 1;
-        for (std::size_t o = 1; o < others.size(); ++o) holes += in_other(o) ? 1 : 0;
-        const double w = 1.0 - (in_other(0) ? 1.0 / holes : 0.0);
-        if (w == 0.0) continue;
-        const double L = t1 - t0, Lz = (t1 * t1 - t0 * t0) / 2,
-                     Lzz = (t1 * t1 * t1 - t0 * t0 * t0) / 3;
-        w_sum += w * L;
-        first += w * Eigen::Vector3d(x * L, y * L, Lz);
-        Eigen::Matrix3d m;
-        m << x * x * L, x * y * L, x * Lz, x * y * L, y * y * L, y * Lz, x * Lz, y * Lz, Lzz;
-        second += w * m;
-      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const double t0 = cuts[k], t1 = cuts[k + 1];
+      if (t1 <= t0) continue;
+      const double mid = 0.5 * (t0 + t1);
+      auto in_other = [&](std::size_t o) { return in[o].first <= mid && mid <= in[o].second; };
+      int holes = 1;
+      for (std::size_t o = 1; o < others.size(); ++o) holes += in_other(o) ? 1 : 0;
+      const double w = 1.0 - (in_other(0) ? 1.0 / holes : 0.0);
+      if (w == 0.0) continue;
+      const double L = t1 - t0, Lz = (t1 * t1 - t0 * t0) / 2,
+                   Lzz = (t1 * t1 * t1 - t0 * t0 * t0) / 3;
+      w_sum += w * L;
+      first += w * Eigen::Vector3d(x * L, y * L, Lz);
+      Eigen::Matrix3d m;
+      m << x * x * L, x * y * L, x * Lz, x * y * L, y * y * L, y * Lz, x * Lz, y * Lz, Lzz;
+      second += w * m;
     }
   }
   if (w_sum == 0.0) return none;

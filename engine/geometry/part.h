@@ -89,9 +89,10 @@ void AccumulateMass(const MassProperties& part, const RigidTransform& X_PC, doub
 // What subtracting hole `hole` (a component index) whole removes too much: the part of it outside
 // its host, and its share of the volume it has in common with the host's other holes (a point in
 // n holes is subtracted n times but removed once). Zero, exactly, for a hole inside its host that
-// overlaps no other hole of it; otherwise integrated exactly along the hole's axis, in columns on
-// a grid of square cells over its cross-section (cells_per_axis across a square one, by the
-// midpoint rule), in P, with density g/cm^3, to be added back (sign +1).
+// overlaps no other hole of it; otherwise integrated exactly along the hole's axis, in columns over
+// its cross-section by the midpoint rule: on a cylinder-hole cells_per_axis / 2 rings of equal area
+// cut into about pi cells_per_axis / 2 sectors, on a cuboid-hole a grid of about cells_per_axis
+// squares across; in P, with density g/cm^3, to be added back (sign +1).
 MassProperties HoleOverlapCorrection(const Part& part, int hole, double density_g_cm3,
                                      int cells_per_axis = 64);
 

@@ -24,6 +24,8 @@
 
 namespace lama {
 
+class Part;
+
 // Every axis LLAMA can name (Appendix 1). The Little Robot has only x y z rz g vry vg; a motion
 // of any other axis is an error.
 enum class Axis { kX, kY, kZ, kRX, kRY, kRZ, kG, kVRX, kVRY, kVRZ, kVG };
@@ -58,6 +60,25 @@ struct HandModel {
   // Wrist box center in H.
   RigidTransform X_H_wrist() const;
 };
+
+// Where a part held at X_HP (its pose in H) meets the fingers' inner faces: the overlap, across
+// the fingers (H's y) and up from their tips (H's z), of the faces and the box in H around the
+// part's solids. The grip model of docs/physics.md (Grasping): the simulator grips the part there,
+// and the feedback planner computes the force that turns a held part in the fingers from it.
+struct FingerPatch {
+  Eigen::Vector3d lo_H = Eigen::Vector3d::Zero();  // the box in H around the part's solids
+  Eigen::Vector3d hi_H = Eigen::Vector3d::Zero();
+  double y0 = 0.0, y1 = 0.0;  // in H, clipped to the faces' width
+  double z0 = 0.0, z1 = 0.0;  // in H, clipped to the faces' height
+  double width() const;       // y1 - y0, at least 0.001 in
+  double height() const;      // z1 - z0, at least 0.001 in
+  Eigen::Vector3d center_H() const;
+  // The torque about the closing direction that turns the part in the fingers (N in): both
+  // fingers' friction, mu times `grip_force_n` each, at the patch's mean radius, (w + h) / 6 for a
+  // uniformly pressed rectangle.
+  double TurningTorque(double mu, double grip_force_n) const;
+};
+FingerPatch FingerPatchOf(const HandModel& hand, const Part& part, const RigidTransform& X_HP);
 
 struct ViseMechanics {
   double grip_force_n = 0.0;  // clamping force of the jaws

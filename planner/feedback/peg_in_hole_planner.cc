@@ -635,14 +635,14 @@ class Planner {
     const double search = Moving().radius + setup_.uncertainty.vertical;
     Interval desired;
     PlannedMotion m = GuardedToContact(e, 2, rel.side, search, &desired);
-    // On a curved mouth the rim is an edge where the bulging side meets the hole, and it meets the
-    // peg's tip edge: which faces either contact is named by is not determined.
-    if (MouthBulge() > 0) {
-      for (PredictedContact& c : m.contacts) {
-        if (c.role != ContactRole::kDesired) continue;
-        c.moving = FeatureName{Moving().part_name, "*", "*"};
-        c.world.feature = "*";
-      }
+    // The rim is an edge, where the face around the hole (or, on a curved mouth, the bulging side)
+    // meets the hole, and it meets the peg's tip edge: which faces name the contact is not
+    // determined (the rod's annulus on the pin's end is seen as its hole's side on the pin's side
+    // too, in 2 of 30 runs of the piston assembly).
+    for (PredictedContact& c : m.contacts) {
+      if (c.role != ContactRole::kDesired) continue;
+      c.moving = FeatureName{Moving().part_name, "*", "*"};
+      c.world.feature = "*";
     }
     m.with = false;
     // The rim comes back onto the face mostly head on: the reaction is along the approach (x),

@@ -1013,36 +1013,26 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
                   hole.part_name, Num(seated), u_end + u_depth, u_end, u_depth)));
   // Grasped as it hung tilted on the clamped pin, the held part is turned in the fingers about
   // their closing direction: its rim meets the face before its side, and the peg stands out by
-  // that. Pressed on with the force that turns it in the fingers - their friction, 2 mu F at the
-  // patch's radius (w + h) / 6 (physics.md, Grasping), over the rim's lever from the patch - it
-  // squares against the face.
+  // that. Pressed on with the force that turns it in the fingers - their friction's torque about
+  // the closing direction (FingerPatch, the simulator's grip model; physics.md, Grasping) over the
+  // lever from the patch's middle down to where the face meets it (its lower rim, or the jaws'
+  // bottom edge) - it squares against the face.
   double pressed = seated;
   if (state->held.hang_tilt > 0) {
     const HandModel& hm = robot.hand;
     const Part& held_part = state->scene.part(state->held.part);
-    const auto [lo_P, hi_P] = held_part.BoundingBox();
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector3d hi = -lo;
-    for (int i = 0; i < 8; ++i) {
-      const Eigen::Vector3d corner((i & 1) ? hi_P.x() : lo_P.x(), (i & 2) ? hi_P.y() : lo_P.y(),
-                                   (i & 4) ? hi_P.z() : lo_P.z());
-      const Eigen::Vector3d c_H = state->held.X_HP * corner;
-      lo = lo.cwiseMin(c_H);
-      hi = hi.cwiseMax(c_H);
-    }
-    const double w = std::max(
-        std::min(hi.y(), hm.finger_size.y() / 2) - std::max(lo.y(), -hm.finger_size.y() / 2), 1e-3);
-    const double z0 = std::max(lo.z(), 0.0);
-    const double z1 = std::min(hi.z(), hm.finger_size.z());
-    const double h = std::max(z1 - z0, 1e-3);
+    const FingerPatch patch = FingerPatchOf(hm, held_part, state->held.X_HP);
+    const double w = patch.width();
+    const double h = patch.height();
     const double mu_f = state->scene.Friction(hm.material, held_part.material);
-    const double turn_nin = 2 * mu_f * hm.grip_force_n * (w + h) / 6;  // N in
+    const double turn_nin = patch.TurningTorque(mu_f, hm.grip_force_n);  // N in
+    const double lo_z = patch.lo_H.z();  // the part's lowest point in H
     // It hung low on the side away from the peg's protruding end (its weight is beyond the
     // bearing, the peg sticks out before it), so its bottom leans towards the face: the face
     // meets it as low as both reach - its lower rim, or the jaws' bottom edge, half their height
     // below the peg's end - below the patch's middle.
-    const double lowest = std::max(lo.z(), end_H.z() - 0.5 * v.jaw_size.z());
-    const double lever = 0.5 * (z0 + z1) - lowest;
+    const double lowest = std::max(lo_z, end_H.z() - 0.5 * v.jaw_size.z());
+    const double lever = patch.center_H().z() - lowest;
     // Twice that: with 1.25 x it turned the piston 0.003 of its 0.016 rad before the force rose
     // past the guard (measured, without noise); the grip's patch and the face's friction are
     // only modelled.

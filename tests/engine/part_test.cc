@@ -133,6 +133,29 @@ TEST(MassTest, ThroughHoleAcrossACylinderRemovesOnlyWhatIsThere) {
               1e-2 * (whole_hole - removed) * kg_per_in3);
 }
 
+TEST(MassTest, OverlappingCylinderHolesAreRemovedOnce) {
+  // The piston's cavity in small: two parallel cylinder-holes of radius r, their axes d apart,
+  // inside a cylinder of radius R. What they remove is their union's area, 2 pi r^2 less the lens
+  // 2 r^2 acos(d / 2r) - (d / 2) sqrt(4 r^2 - d^2), times their length - exactly, whatever the
+  // grid, to the midpoint rule's error where the other hole's edge crosses the cells (0.09 % of
+  // it; a square grid, whose cells also straddle the hole's own edge, is off by 0.22 %).
+  const double R = 0.5, r = 0.25, d = 0.1, len = 0.6;
+  Part part;
+  part.material = "m";
+  part.components.push_back(MakeComponent("BODY", Primitive::Cylinder(R, 1), -1, {}));
+  for (const double y : {d / 2, -d / 2}) {
+    part.components.push_back(MakeComponent(y > 0 ? "LEFT" : "RIGHT",
+                                            Primitive::Cylinder(r, len, true), 0,
+                                            RigidTransform(Eigen::Vector3d(0, y, 0))));
+  }
+  part.UpdatePoses();
+  const MassProperties m = part.ComputeMass([](const std::string&) { return 1.0; });
+  const double lens = 2 * r * r * std::acos(d / (2 * r)) - d / 2 * std::sqrt(4 * r * r - d * d);
+  const double removed = (2 * kPi * r * r - lens) * len;
+  const double kg_per_in3 = kCubicCmPerCubicInch / 1000;
+  EXPECT_NEAR(m.mass_kg, (kPi * R * R * 1.0 - removed) * kg_per_in3, 1.5e-3 * removed * kg_per_in3);
+}
+
 // The piston-rod of thesis II.3, once with LINK offsets and once with AGAINST / ALIGNED.
 constexpr const char* kRodByLinks = R"(
 materials: {al: {density: 2.7}}

@@ -321,6 +321,30 @@ TEST(RobotLoaderTest, LittleRobot) {
   EXPECT_LT(*r.Parameter("detect-contact"), *r.Parameter("emergency-stop"));
 }
 
+// The grip model shared by the simulator and the feedback planner (docs/physics.md, Grasping).
+TEST(RobotLoaderTest, TheFingerPatchIsWhereThePartMeetsTheFaces) {
+  const RobotModel r = LoadRobot(Source("robots/little_robot.yaml"));
+  const SceneModel s = LoadScene(Source("scenes/enya15_parts.yaml"));
+  const Part& pin = s.part(s.FindPart("PISTON-PIN"));
+  const double radius = pin.component(0).primitive.radius;
+  const double length = pin.component(0).primitive.length;
+  ASSERT_GT(length, r.hand.finger_size.y());
+  // Lying across the fingers' width (its axis along H's y), its axis 0.05 in above their tips:
+  // the faces' whole width, and from the tips up to the pin's top.
+  const RigidTransform X_HP(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).matrix(),
+                            Eigen::Vector3d(0, 0, 0.05));
+  const FingerPatch f = FingerPatchOf(r.hand, pin, X_HP);
+  EXPECT_NEAR(f.lo_H.z(), 0.05 - radius, 1e-12);
+  EXPECT_NEAR(f.hi_H.y() - f.lo_H.y(), length, 1e-12);
+  EXPECT_NEAR(f.width(), r.hand.finger_size.y(), 1e-12);
+  EXPECT_NEAR(f.height(), 0.05 + radius, 1e-12);
+  EXPECT_NEAR(f.center_H().z(), (0.05 + radius) / 2, 1e-12);
+  EXPECT_NEAR(f.TurningTorque(0.2, 10.0), 2 * 0.2 * 10.0 * (f.width() + f.height()) / 6, 1e-12);
+  // Held below the tips, the part meets no face: the patch is the smallest there is.
+  const FingerPatch below = FingerPatchOf(r.hand, pin, RigidTransform(Eigen::Vector3d(0, 0, -1.0)));
+  EXPECT_DOUBLE_EQ(below.height(), 1e-3);
+}
+
 TEST(ScenarioLoaderTest, PistonAssembly) {
   const Scenario s = LoadScenario(Source("scenarios/piston_assembly.yaml"));
   ASSERT_EQ(s.description.size(), 3u);

@@ -340,6 +340,25 @@ TEST(FeedbackCompileTest, GoldenProgramAndPredictions) {
             ReadFile(Src("tests/feedback/golden/rod_on_pin.predictions.json")));
 }
 
+// The whole piston plan (Fig 1.8's thirteen steps, 80 motions). Regenerate after an intended
+// change (from the source directory):
+//   build/release/lama compile scenarios/piston_assembly.yaml
+//     -o tests/feedback/golden/piston_assembly.llama
+//     --predictions tests/feedback/golden/piston_assembly.predictions.json
+TEST(FeedbackCompileTest, GoldenPistonProgramAndPredictions) {
+  const fs::path dir = fs::temp_directory_path() / "lama_feedback_golden_piston";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const testing::CliResult r =
+      testing::RunLama({"compile", "scenarios/piston_assembly.yaml", "-o",
+                        (dir / "p.llama").string(), "--predictions", (dir / "p.json").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadFile((dir / "p.llama").string()),
+            ReadFile(Src("tests/feedback/golden/piston_assembly.llama")));
+  EXPECT_EQ(ReadFile((dir / "p.json").string()),
+            ReadFile(Src("tests/feedback/golden/piston_assembly.predictions.json")));
+}
+
 TEST(FeedbackCompileTest, PredictionsListEveryMotionAndContact) {
   const CompileResult r = CompileFile(Src("scenarios/rod_on_pin.yaml"));
   const nlohmann::json& motions = r.predictions["operations"][0]["motions"];
