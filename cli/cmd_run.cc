@@ -99,12 +99,13 @@ int RunRun(RunCliOptions& opt) {
     std::cout << ValidationTable(o);
     const bool finished = o.program.status == llama::RunResult::Status::kFinished;
     std::cout << fmt::format(
-        "program {}; goal {}: {}\ncontacts: {} predicted, {} observed, {} matched, {} "
-        "unexpected, {} missed\nsimulated {:.3f} s in {:.3f} s wall ({:.1f}x); results in {}/\n",
+        "program {}; goal {}: {}\ncontacts: {} predicted, {} observed, {} matched, {} standing, "
+        "{} unexpected, {} missed\nsimulated {:.3f} s in {:.3f} s wall ({:.1f}x); results in "
+        "{}/\n",
         finished ? "finished"
                  : "stopped at " + o.program.where.ToString() + ": " + o.program.message,
         o.goal_met ? (*o.goal_met ? "met" : "NOT met") : "unknown", o.goal_explanation,
-        o.validation.predicted, o.validation.observed, o.validation.matched,
+        o.validation.predicted, o.validation.observed, o.validation.matched, o.validation.standing,
         o.validation.unexpected, o.validation.missed, o.sim_time_s, o.wall_time_s,
         o.wall_time_s > 0 ? o.sim_time_s / o.wall_time_s : 0.0, opt.out);
   }

@@ -280,11 +280,9 @@ json ResultJson(const RunRequest& req, const RunOutcome& o, const Predictions& p
         {"col", o.program.where.col},
         {"kind", o.program.status == llama::RunResult::Status::kRaised ? "raised" : "fault"}};
   }
-  r["contacts"] = {{"predicted", o.validation.predicted},
-                   {"observed", o.validation.observed},
-                   {"matched", o.validation.matched},
-                   {"unexpected", o.validation.unexpected},
-                   {"missed", o.validation.missed}};
+  r["contacts"] = {{"predicted", o.validation.predicted},   {"observed", o.validation.observed},
+                   {"matched", o.validation.matched},       {"standing", o.validation.standing},
+                   {"unexpected", o.validation.unexpected}, {"missed", o.validation.missed}};
   r["sim_time_s"] = o.sim_time_s;
   r["wall_time_s"] = o.wall_time_s;
   r["frames"] = o.frames;
@@ -301,12 +299,17 @@ json ResultJson(const RunRequest& req, const RunOutcome& o, const Predictions& p
                             {"max", c.max},
                             {"desired", c.desired}});
       }
+      json standing = json::array();
+      for (const auto& [a, b] : pm->standing) standing.push_back(json::array({a, b}));
       predicted = {{"step", pm->step},
                    {"termination", TerminationsJson(pm->expected)},
-                   {"contacts", contacts}};
+                   {"contacts", contacts},
+                   {"standing", standing}};
     }
     json observed_contacts = json::array();
     for (const ContactVerdict& v : m.matched) observed_contacts.push_back({{"a", v.a}, {"b", v.b}});
+    for (const ContactVerdict& v : m.standing)
+      observed_contacts.push_back({{"a", v.a}, {"b", v.b}});
     for (const ContactVerdict& v : m.unexpected) {
       observed_contacts.push_back({{"a", v.a}, {"b", v.b}});
     }
@@ -319,6 +322,7 @@ json ResultJson(const RunRequest& req, const RunOutcome& o, const Predictions& p
          {"observed", {{"termination", ToString(m.observed)}, {"contacts", observed_contacts}}},
          {"termination_ok", m.termination_ok},
          {"matched", VerdictsJson(m.matched)},
+         {"standing", VerdictsJson(m.standing)},
          {"unexpected", VerdictsJson(m.unexpected)},
          {"missed", VerdictsJson(m.missed)}});
   }
@@ -352,11 +356,11 @@ render::ReportData MakeReport(const RunRequest& req, const Scenario& scenario, c
                 : "stopped at " + o.program.where.ToString() + ": " + o.program.message},
       {"goal", (o.goal_met ? (*o.goal_met ? "met: " : "NOT met: ") : "") + o.goal_explanation},
       {"validation",
-       fmt::format("{}: {} predicted, {} observed, {} matched, {} unexpected, {} "
+       fmt::format("{}: {} predicted, {} observed, {} matched, {} standing, {} unexpected, {} "
                    "missed",
                    o.validation.passed() ? "passed" : "FAILED", o.validation.predicted,
-                   o.validation.observed, o.validation.matched, o.validation.unexpected,
-                   o.validation.missed)},
+                   o.validation.observed, o.validation.matched, o.validation.standing,
+                   o.validation.unexpected, o.validation.missed)},
       {"time", fmt::format("{:.3f} s simulated in {:.3f} s wall", o.sim_time_s, o.wall_time_s)},
   };
   if (!req.plan_text.empty()) {
@@ -394,6 +398,9 @@ render::ReportData MakeReport(const RunRequest& req, const Scenario& scenario, c
     };
     for (const ContactVerdict& v : mv.matched) {
       m.contacts.push_back({v.a, v.b, first_time(v.a, v.b), "matched"});
+    }
+    for (const ContactVerdict& v : mv.standing) {
+      m.contacts.push_back({v.a, v.b, first_time(v.a, v.b), "standing"});
     }
     for (const ContactVerdict& v : mv.unexpected) {
       m.contacts.push_back({v.a, v.b, first_time(v.a, v.b), "unexpected"});
@@ -551,8 +558,9 @@ void WriteRunFiles(const RunRequest& req, const RunOutcome& o, const std::string
 }
 
 std::string ValidationTable(const RunOutcome& o) {
-  std::string out = fmt::format("{:>3}  {:<9} {:<16} {:>7} {:>10} {:>7}  {}\n", "#", "line:col",
-                                "termination", "matched", "unexpected", "missed", "statement");
+  std::string out =
+      fmt::format("{:>3}  {:<9} {:<16} {:>7} {:>8} {:>10} {:>7}  {}\n", "#", "line:col",
+                  "termination", "matched", "standing", "unexpected", "missed", "statement");
   for (const MotionValidation& m : o.validation.motions) {
     std::string term = ToString(m.observed);
     if (m.predicted && !m.termination_ok) {
@@ -562,10 +570,10 @@ std::string ValidationTable(const RunOutcome& o) {
     }
     std::string statement =
         m.statement.size() > 60 ? m.statement.substr(0, 57) + "..." : m.statement;
-    out += fmt::format("{:>3}  {:<9} {:<16} {:>7} {:>10} {:>7}  {}{}\n", m.index,
+    out += fmt::format("{:>3}  {:<9} {:<16} {:>7} {:>8} {:>10} {:>7}  {}{}\n", m.index,
                        fmt::format("{}:{}", m.source.line, m.source.col), term, m.matched.size(),
-                       m.unexpected.size(), m.missed.size(), m.predicted ? "" : "(unpredicted) ",
-                       statement);
+                       m.standing.size(), m.unexpected.size(), m.missed.size(),
+                       m.predicted ? "" : "(unpredicted) ", statement);
     for (const ContactVerdict& v : m.unexpected) {
       out += fmt::format("       unexpected: {} - {}\n", v.a, v.b);
     }

@@ -66,6 +66,23 @@ class Reader {
   std::string file_;
 };
 
+// "standing": [["PISTON-PIN", "PISTON"], ...] (optional; docs/predictions.md).
+std::vector<std::pair<std::string, std::string>> ReadStanding(const json& m,
+                                                              const std::string& path,
+                                                              const Reader& r) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!m.contains("standing")) return out;
+  const json& pairs = r.Array(m, path, "standing");
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const json& p = pairs[k];
+    if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string())
+      r.Fail(path + ".standing[" + std::to_string(k) + "]",
+             "expected a pair of object names, [\"PISTON-PIN\", \"PISTON\"]");
+    out.emplace_back(p[0].get<std::string>(), p[1].get<std::string>());
+  }
+  return out;
+}
+
 std::optional<Termination> TerminationFromString(const std::string& s) {
   for (Termination t : {Termination::kPosition, Termination::kForce, Termination::kTime}) {
     if (s == ToString(t)) return t;
@@ -74,6 +91,14 @@ std::optional<Termination> TerminationFromString(const std::string& s) {
 }
 
 }  // namespace
+
+bool PredictedMotion::Standing(const std::string& a, const std::string& b) const {
+  const std::string oa = a.substr(0, a.find('/'));
+  const std::string ob = b.substr(0, b.find('/'));
+  return std::any_of(standing.begin(), standing.end(), [&](const auto& p) {
+    return (p.first == oa && p.second == ob) || (p.first == ob && p.second == oa);
+  });
+}
 
 const PredictedMotion* Predictions::Find(int line, int col) const {
   for (const PredictedMotion& m : motions) {
@@ -120,6 +145,7 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
       pm.source.col = 0;
       if (m.contains("label")) pm.step = r.String(m, path, "label");
       pm.must_contact = r.Bool(m, path, "must_contact", true);
+      pm.standing = ReadStanding(m, path, r);
       if (m.contains("expected_termination")) {
         // One termination, or alternatives separated by '|' ("POSITION|TIME").
         const std::string t = r.String(m, path, "expected_termination");
@@ -189,6 +215,7 @@ Predictions PredictionsFromJsonText(const std::string& text, const std::string& 
     pm.source.line = static_cast<int>(r.Number(m, path, "line"));
     pm.source.col = static_cast<int>(r.Number(m, path, "col"));
     if (m.contains("step")) pm.step = r.String(m, path, "step");
+    pm.standing = ReadStanding(m, path, r);
     const json& expected = r.Array(m, path, "expected");
     for (const json& e : expected) {
       const std::optional<Termination> t =
@@ -244,11 +271,17 @@ std::string PredictionsToJsonText(const Predictions& predictions) {
                           {"ambiguous", c.ambiguous},
                           {"unavoidable", c.unavoidable}});
     }
-    motions.push_back({{"line", m.source.line},
-                       {"col", m.source.col},
-                       {"step", m.step},
-                       {"expected", expected},
-                       {"contacts", contacts}});
+    json motion = {{"line", m.source.line},
+                   {"col", m.source.col},
+                   {"step", m.step},
+                   {"expected", expected},
+                   {"contacts", contacts}};
+    if (!m.standing.empty()) {
+      json standing = json::array();
+      for (const auto& [a, b] : m.standing) standing.push_back(json::array({a, b}));
+      motion["standing"] = standing;
+    }
+    motions.push_back(motion);
   }
   return json{{"program", predictions.program}, {"motions", motions}}.dump(2) + "\n";
 }

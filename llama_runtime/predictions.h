@@ -12,6 +12,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/model/robot_model.h"
@@ -43,6 +44,14 @@ struct PredictedMotion {
   // Whether a desired contact must happen; when not (a push that ends by position and may touch
   // on the way), an unobserved desired contact is not missed.
   bool must_contact = true;
+  // Pairs of objects (part names, HAND, VISE) that stand in contact throughout the motion - parts
+  // fitted together by earlier INSERTs, the hand and the part it grasps or holds, the vise and the
+  // part it clamps: any contact between them, anywhere, is expected (a pin rattling in its hole),
+  // neither matched against a range nor unexpected.
+  std::vector<std::pair<std::string, std::string>> standing;
+  // Whether the objects of features `a` and `b` ("PISTON/BODY/SIDE", "HAND/FINGER+/BACK") are a
+  // standing pair, in either order.
+  bool Standing(const std::string& a, const std::string& b) const;
 };
 
 struct Predictions {

@@ -94,6 +94,8 @@ ValidationReport Validate(const Predictions& predictions,
       }
       if (v.prediction >= 0) {
         mv.matched.push_back(v);
+      } else if (pm != nullptr && pm->Standing(o.a, o.b)) {
+        mv.standing.push_back(v);
       } else {
         mv.unexpected.push_back(v);
       }
@@ -115,6 +117,7 @@ ValidationReport Validate(const Predictions& predictions,
       }
     }
     report.matched += static_cast<int>(mv.matched.size());
+    report.standing += static_cast<int>(mv.standing.size());
     report.unexpected += static_cast<int>(mv.unexpected.size());
     report.missed += static_cast<int>(mv.missed.size());
     report.motions.push_back(std::move(mv));

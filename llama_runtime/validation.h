@@ -4,8 +4,10 @@
 //
 // An observed contact is *matched* when a prediction of the same motion names the same pair of
 // features (in either order) and the axis value at which it began lies in the predicted range
-// (widened by `tolerance`); *unexpected* otherwise. A predicted desired contact that nothing
-// matched is *missed*. (The simulator does not report the grip itself - the fingers on the part
+// (widened by `tolerance`); *standing* when it is between two objects the prediction says stand in
+// contact throughout the motion (parts fitted together, the hand and what it holds, the vise and
+// what it clamps); *unexpected* otherwise. A predicted desired contact that nothing matched is
+// *missed*. (The simulator does not report the grip itself - the fingers on the part
 // they hold - as a contact; robots/simulated_little_robot.h.)
 
 #include <string>
@@ -31,7 +33,9 @@ struct MotionValidation {
   std::vector<Termination> expected;
   Termination observed = Termination::kPosition;
   bool termination_ok = true;  // observed among expected (true when nothing was expected)
-  std::vector<ContactVerdict> matched, unexpected, missed;
+  // standing: observed between a standing pair of the prediction (PredictedMotion::standing) and
+  // matched by none of its contacts.
+  std::vector<ContactVerdict> matched, standing, unexpected, missed;
 };
 
 struct ValidationReport {
@@ -39,6 +43,7 @@ struct ValidationReport {
   int predicted = 0;  // predicted contacts of the executed motions
   int observed = 0;
   int matched = 0;
+  int standing = 0;
   int unexpected = 0;
   int missed = 0;
   // No missed desired contact and every termination as expected. (Unexpected contacts are

@@ -232,7 +232,9 @@ json Summary(const json& study, const std::vector<TrialRecord>& trials,
       {"matched", matched},
       {"unexpected", unexpected},
       {"missed", missed},
-      {"precision", observed > 0 ? json(static_cast<double>(matched) / observed) : json()},
+      // Predicted: matched, or standing (docs/predictions.md) - all but the unexpected.
+      {"precision",
+       observed > 0 ? json(static_cast<double>(observed - unexpected) / observed) : json()},
       {"recall",
        matched + missed > 0 ? json(static_cast<double>(matched) / (matched + missed)) : json()}};
   s["sim_time_s"] = sim;

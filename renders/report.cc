@@ -194,7 +194,9 @@ std::string ContactTimelineSvg(const ReportData& d) {
   for (const ReportMotion& m : d.motions) {
     for (const ReportContact& c : m.contacts) {
       const double y = top + 16 + row_h * (row_of[c.a + "  -  " + c.b] + 0.5);
-      const char* color = c.verdict == "matched" ? "#2ca02c" : "#d62728";
+      const char* color = c.verdict == "matched"    ? "#2ca02c"
+                          : c.verdict == "standing" ? "#999999"
+                                                    : "#d62728";
       if (c.verdict == "missed") {
         svg += fmt::format(
             "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"5\" fill=\"none\" stroke=\"#ff7f0e\" "
@@ -213,7 +215,9 @@ std::string ContactTimelineSvg(const ReportData& d) {
       "font-size=\"11\">matched</text><circle cx=\"90\" cy=\"{0:.0f}\" r=\"4\" "
       "fill=\"#d62728\"/><text x=\"98\" y=\"{1:.0f}\" font-size=\"11\">unexpected</text><circle "
       "cx=\"185\" cy=\"{0:.0f}\" r=\"5\" fill=\"none\" stroke=\"#ff7f0e\" "
-      "stroke-width=\"2\"/><text x=\"194\" y=\"{1:.0f}\" font-size=\"11\">missed</text>\n",
+      "stroke-width=\"2\"/><text x=\"194\" y=\"{1:.0f}\" font-size=\"11\">missed</text><circle "
+      "cx=\"255\" cy=\"{0:.0f}\" r=\"4\" fill=\"#999999\"/><text x=\"263\" y=\"{1:.0f}\" "
+      "font-size=\"11\">standing (fitted, held, clamped)</text>\n",
       bottom + 22, bottom + 26);
   svg += TimeAxis(f, bottom + 2);
   svg += "</svg>\n";
@@ -267,19 +271,20 @@ std::string ReportHtml(const ReportData& d) {
     std::string outcome;
     if (it != by_line.end()) {
       for (const ReportMotion* m : it->second) {
-        int matched = 0, unexpected = 0, missed = 0;
+        int matched = 0, standing = 0, unexpected = 0, missed = 0;
         for (const ReportContact& c : m->contacts) {
           matched += c.verdict == "matched";
+          standing += c.verdict == "standing";
           unexpected += c.verdict == "unexpected";
           missed += c.verdict == "missed";
         }
         outcome += fmt::format(
             "<div><b>#{}</b> {} <span class=\"{}\">{}</span>{}; contacts: {} matched, {} "
-            "unexpected, {} missed</div>",
+            "standing, {} unexpected, {} missed</div>",
             m->index, m->step.empty() ? "" : Escape(m->step), m->termination_ok ? "ok" : "bad",
             m->observed,
             m->expected.empty() ? " (not predicted)" : " (predicted " + m->expected + ")", matched,
-            unexpected, missed);
+            standing, unexpected, missed);
       }
     }
     if (fired) outcome += "<div class=\"bad\">ERROR: " + Escape(d.error_message) + "</div>";

@@ -24,7 +24,7 @@ struct ForceSample {
 struct ReportContact {
   std::string a, b;     // PART/COMPONENT/FEATURE
   double time_s = 0;    // when it began (observed) or the motion's end (missed)
-  std::string verdict;  // "matched", "unexpected", "missed"
+  std::string verdict;  // "matched", "standing", "unexpected", "missed"
 };
 
 struct ReportMotion {

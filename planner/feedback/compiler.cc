@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "engine/common/error.h"
@@ -68,6 +69,31 @@ nlohmann::json ContactJson(const PredictedContact& c) {
           {"unavoidable", c.unavoidable},
           {"samples_touching", c.samples_touching},
           {"samples", c.samples}};
+}
+
+// The objects that stand in contact throughout a step's motions (docs/predictions.md,
+// "standing"), in `state`: every two parts joined by the fits made so far, the hand and the part it
+// holds, the vise and the part it clamps; added to `also` (a GRASP's or a PLACE-IN-VISE's pairs
+// before the step: the fingers or the jaws close on the part during it). Sorted, each pair once.
+nlohmann::json StandingPairs(const PlanState& state,
+                             const nlohmann::json& also = nlohmann::json::array()) {
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const nlohmann::json& p : also)
+    pairs.emplace(p[0].get<std::string>(), p[1].get<std::string>());
+  auto add = [&](std::string a, std::string b) {
+    if (b < a) std::swap(a, b);
+    pairs.emplace(std::move(a), std::move(b));
+  };
+  const SceneModel& scene = state.scene;
+  for (std::size_t p = 0; p < scene.parts.size(); ++p) {
+    for (const int q : state.Joined(static_cast<int>(p)))
+      add(scene.parts[p].name, scene.part(q).name);
+  }
+  if (state.held.part >= 0) add("HAND", scene.part(state.held.part).name);
+  if (state.clamped >= 0) add("VISE", scene.part(state.clamped).name);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [a, b] : pairs) out.push_back(nlohmann::json::array({a, b}));
+  return out;
 }
 
 }  // namespace
@@ -231,7 +257,9 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       scenario_name);
   int line = 3;
   nlohmann::json ops = nlohmann::json::array();
-  // The motions' code and their predictions (docs/predictions.md).
+  // The motions' code and their predictions (docs/predictions.md), with the objects that stand
+  // in contact throughout them.
+  nlohmann::json standing = nlohmann::json::array();
   auto emit = [&](std::size_t i, const std::vector<PlannedMotion>& planned) {
     nlohmann::json motions = nlohmann::json::array();
     for (const PlannedMotion& m : planned) {
@@ -263,6 +291,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       nlohmann::json cs = nlohmann::json::array();
       for (const PredictedContact& c : m.contacts) cs.push_back(ContactJson(c));
       mj["contacts"] = cs;
+      if (!standing.empty()) mj["standing"] = standing;
       motions.push_back(mj);
     }
     return motions;
@@ -302,14 +331,17 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const AssemblyStep& step = steps[i];
     const AssemblyStep* next = i + 1 < steps.size() ? &steps[i + 1] : nullptr;
+    standing = StandingPairs(state);
     if (step.op == "GRASP") {
       StepPlan sp = PlanGraspStep(&state, scenario, step, next, policy);
+      standing = StandingPairs(state, standing);  // the fingers close on the part
       pick_place(i, step, std::move(sp),
                  "The hand picks the part up (thesis ch. IV: grasp, path).");
       continue;
     }
     if (step.op == "PLACE-IN-VISE") {
       StepPlan sp = PlanPlaceInViseStep(&state, scenario, step, policy);
+      standing = StandingPairs(state, standing);  // the jaws close on the part
       pick_place(i, step, std::move(sp), "The part is clamped in the vise's jaws.");
       continue;
     }

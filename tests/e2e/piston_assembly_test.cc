@@ -67,9 +67,10 @@ TEST_P(PistonRunTest, ReachesTheGoalWithEveryDesiredContactObserved) {
   EXPECT_EQ(c.at("missed").get<int>(), 0);
   EXPECT_GT(c.at("matched").get<int>(), 10);
   // The totals are the per-motion lists: each unexpected contact is listed where it happened.
-  int matched = 0, unexpected = 0, missed = 0;
+  int matched = 0, standing = 0, unexpected = 0, missed = 0;
   for (const json& m : j.at("motions")) {
     matched += static_cast<int>(m.at("matched").size());
+    standing += static_cast<int>(m.at("standing").size());
     unexpected += static_cast<int>(m.at("unexpected").size());
     missed += static_cast<int>(m.at("missed").size());
     for (const json& u : m.at("unexpected")) {
@@ -78,7 +79,12 @@ TEST_P(PistonRunTest, ReachesTheGoalWithEveryDesiredContactObserved) {
     }
   }
   EXPECT_EQ(matched, c.at("matched").get<int>());
+  EXPECT_EQ(standing, c.at("standing").get<int>());
   EXPECT_EQ(unexpected, c.at("unexpected").get<int>());
+  EXPECT_EQ(matched + standing + unexpected, c.at("observed").get<int>());
+  // The pin rattling in the piston's hole, the fingers on what they hold: most of what is seen
+  // stands between objects the plan has put together.
+  EXPECT_GT(standing, unexpected);
   EXPECT_EQ(missed, 0);
 }
 

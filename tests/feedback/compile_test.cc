@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -357,6 +358,49 @@ TEST(FeedbackCompileTest, GoldenPistonProgramAndPredictions) {
             ReadFile(Src("tests/feedback/golden/piston_assembly.llama")));
   EXPECT_EQ(ReadFile((dir / "p.json").string()),
             ReadFile(Src("tests/feedback/golden/piston_assembly.predictions.json")));
+}
+
+// The objects standing in contact through each step (docs/predictions.md) follow the plan's state:
+// the hand and what it grasps or holds, the vise and what it clamps, and the parts each INSERT
+// has fitted together - not during that INSERT, whose contacts are predicted with their ranges.
+TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
+  const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
+  using Pair = std::pair<std::string, std::string>;
+  std::vector<std::pair<std::string, std::set<Pair>>> steps;  // (strategy, the pairs)
+  for (const nlohmann::json& op : r.predictions.at("operations")) {
+    std::set<Pair> pairs;
+    for (const nlohmann::json& m : op.at("motions")) {
+      if (!m.contains("standing")) continue;
+      for (const nlohmann::json& p : m.at("standing")) pairs.emplace(p[0], p[1]);
+    }
+    steps.emplace_back(op.at("strategy").get<std::string>(), pairs);
+  }
+  auto step = [&](const std::string& strategy, int nth) -> const std::set<Pair>& {
+    for (const auto& [s, pairs] : steps) {
+      if (s == strategy && nth-- == 0) return pairs;
+    }
+    ADD_FAILURE() << "no " << strategy;
+    static const std::set<Pair> none;
+    return none;
+  };
+  const Pair hand_pin{"HAND", "PISTON-PIN"}, vise_pin{"PISTON-PIN", "VISE"},
+      pin_piston{"PISTON", "PISTON-PIN"}, pin_rod{"PISTON-PIN", "PISTON-ROD"},
+      rod_piston{"PISTON", "PISTON-ROD"}, hand_piston{"HAND", "PISTON"};
+  EXPECT_EQ(step("GRASP", 0), std::set<Pair>{hand_pin});  // the fingers close on the pin
+  EXPECT_EQ(step("PLACE-IN-VISE", 0), (std::set<Pair>{hand_pin, vise_pin}));
+  EXPECT_EQ(step("UNGRASP", 0), (std::set<Pair>{hand_pin, vise_pin}));
+  EXPECT_EQ(step("GRASP", 1), (std::set<Pair>{vise_pin, hand_piston}));
+  // The first INSERT puts the piston on the pin: during it the pair is not standing, after it is.
+  EXPECT_EQ(step("INSERT", 0).count(pin_piston), 0u);
+  EXPECT_EQ(step("UNGRASP", 1).count(pin_piston), 1u);
+  // The rod goes onto the pin inside the piston: then all three stand together.
+  EXPECT_EQ(step("INSERT", 1).count(pin_rod), 0u);
+  EXPECT_EQ(step("INSERT", 1).count(pin_piston), 1u);
+  const std::set<Pair>& push = step("PUSH-INTO", 0);
+  EXPECT_EQ(push.count(pin_rod) + push.count(rod_piston) + push.count(pin_piston) +
+                push.count(hand_piston),
+            4u);
+  EXPECT_EQ(push.count(vise_pin), 0u);  // the vise was opened to take the piston out
 }
 
 TEST(FeedbackCompileTest, PredictionsListEveryMotionAndContact) {

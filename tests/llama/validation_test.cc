@@ -122,6 +122,67 @@ TEST(ValidationTest, OneOfTwoAmbiguousDesiredContactsIsEnough) {
   EXPECT_EQ(Validate(p, {Record(1, 2, Termination::kForce, {})}, 0.0).missed, 2);
 }
 
+// Parts fitted together, the hand and what it holds: their contacts anywhere are expected.
+TEST(ValidationTest, ContactsBetweenStandingPairsAreNeitherMatchedNorUnexpected) {
+  const Predictions p = PredictionsFromJsonText(R"({"program": "p.llama", "motions": [
+      {"line": 2, "col": 1, "expected": ["FORCE"], "standing": [["PIN", "PISTON"]],
+       "contacts": [{"a": "ROD/END/*", "b": "PIN/PIN/TOP", "axis": "X", "min": 1.0,
+                     "max": 1.1, "desired": true}]}]})",
+                                                "p.json");
+  const ValidationReport r =
+      Validate(p,
+               {Record(1, 2, Termination::kForce,
+                       {Seen("PIN/PIN/TOP", "ROD/END/BOTTOM", 1.05),    // matched
+                        Seen("PISTON/BODY/SIDE", "PIN/PIN/SIDE", 0.3),  // standing, either order
+                        Seen("PIN/PIN/SIDE", "PISTON/PIN-HOLE/SIDE", 2.0),
+                        Seen("ROD/BAR/BACK", "PISTON/CAVITY/FRONT", 1.05)})},  // unexpected
+               0.0);
+  EXPECT_EQ(r.matched, 1);
+  EXPECT_EQ(r.standing, 2);
+  EXPECT_EQ(r.unexpected, 1);
+  EXPECT_EQ(r.observed, 4);
+  ASSERT_EQ(r.motions[0].unexpected.size(), 1u);
+  EXPECT_EQ(r.motions[0].unexpected[0].a, "ROD/BAR/BACK");
+  EXPECT_TRUE(r.passed());
+  // A standing pair does not stand for a desired contact: the landing not seen is missed.
+  const ValidationReport q = Validate(
+      p, {Record(1, 2, Termination::kForce, {Seen("PISTON/BODY/SIDE", "PIN/PIN/TOP", 1.05)})}, 0.0);
+  EXPECT_EQ(q.standing, 1);
+  EXPECT_EQ(q.missed, 1);
+  EXPECT_FALSE(q.passed());
+  // Without the pair the same contact is unexpected.
+  const ValidationReport u = Validate(
+      Landing(), {Record(1, 2, Termination::kForce, {Seen("PISTON/BODY/SIDE", "PIN/PIN/SIDE", 1)})},
+      0.0);
+  EXPECT_EQ(u.unexpected, 1);
+  EXPECT_EQ(u.standing, 0);
+}
+
+TEST(PredictionsTest, StandingPairsRoundTripAndBadOnesAreLocated) {
+  const Predictions p = PredictionsFromJsonText(R"({"program": "p.llama", "motions": [
+      {"line": 2, "col": 1, "expected": [], "contacts": [],
+       "standing": [["HAND", "PISTON"], ["PIN", "PISTON"]]}]})",
+                                                "p.json");
+  const Predictions q = PredictionsFromJsonText(PredictionsToJsonText(p), "q.json");
+  ASSERT_EQ(q.motions.size(), 1u);
+  ASSERT_EQ(q.motions[0].standing.size(), 2u);
+  EXPECT_EQ(q.motions[0].standing[1].first, "PIN");
+  EXPECT_TRUE(q.motions[0].Standing("HAND/FINGER+/BACK", "PISTON/BODY/SIDE"));
+  EXPECT_FALSE(q.motions[0].Standing("HAND/FINGER+/BACK", "PIN/PIN/SIDE"));
+  for (const char* bad :
+       {R"("standing": [["HAND"]])", R"("standing": [["HAND", 3]])", R"("standing": "HAND")"}) {
+    try {
+      PredictionsFromJsonText(std::string(R"({"program": "p", "motions": [{"line": 1, "col": 1,
+          "expected": [], "contacts": [], )") +
+                                  bad + "}]}",
+                              "e.json");
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("motions[0].standing"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(PredictionsTest, RoundTripAndLocatedErrors) {
   const Predictions p = Landing();
   const Predictions q = PredictionsFromJsonText(PredictionsToJsonText(p), "q.json");

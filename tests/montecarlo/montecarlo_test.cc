@@ -276,6 +276,7 @@ TEST(Export, CsvAndSummary) {
     trials[i].success = i != 3;
     trials[i].matched = 1;
     trials[i].observed = 2;
+    trials[i].unexpected = i % 2;  // the other observed contact, when not unexpected, stood
   }
   trials[3].failing_statement = "(ERROR \"x, \"\"y\"\"\")";
   trials[3].location = "q:9:3";
@@ -294,7 +295,7 @@ TEST(Export, CsvAndSummary) {
   EXPECT_TRUE(s["complete"]);
   EXPECT_EQ(s["failures"].size(), 1u);
   EXPECT_EQ(s["failures"][0]["location"], "q:9:3");
-  EXPECT_EQ(s["contacts"]["precision"], 0.5);
+  EXPECT_EQ(s["contacts"]["precision"], 0.75);  // (8 observed - 2 unexpected) / 8
   EXPECT_EQ(s["contacts"]["recall"], 0.8);
   ASSERT_EQ(s["arms"].size(), 2u);
   EXPECT_EQ(s["arms"][1]["name"], "b");

@@ -25,6 +25,7 @@ ReportData Sample() {
   m.step = "LAND";
   m.contacts = {{"ROD/END/BOTTOM", "PIN/PIN/TOP", 0.4, "matched"},
                 {"ROD/BAR/LEFT", "TABLE/TOP", 0.45, "unexpected"},
+                {"HAND/FINGER+/BACK", "ROD/BAR/FRONT", 0.3, "standing"},
                 {"ROD/END/SIDE", "PIN/PIN/SIDE", 0.5, "missed"}};
   m.keyframe = "keyframes/motion_001.png";
   d.motions.push_back(m);
@@ -39,7 +40,7 @@ TEST(ReportTest, PageListsTheProgramWithOutcomesAndEscapesText) {
   EXPECT_NE(h.find("(ERROR &quot;x &lt; y&quot;)"), std::string::npos);
   EXPECT_NE(h.find("class=\"fired\""), std::string::npos);  // the ERROR that fired
   EXPECT_NE(h.find("<b>#1</b> LAND"), std::string::npos);
-  EXPECT_NE(h.find("1 matched, 1 unexpected, 1 missed"), std::string::npos);
+  EXPECT_NE(h.find("1 matched, 1 standing, 1 unexpected, 1 missed"), std::string::npos);
   EXPECT_NE(h.find("<video id=\"video\" src=\"video.mp4\""), std::string::npos);
   EXPECT_NE(h.find("src=\"keyframes/motion_001.png\""), std::string::npos);
   EXPECT_NE(h.find("data-video=\"loading\""), std::string::npos);
