@@ -54,9 +54,8 @@ lama_test(physics_test LABEL physics
 lama_test(physics_checks_test LABEL physics
   SOURCES physics/physics_checks_test.cc
   DEPS lama_physics_checks lama_model)
-# Every check runs (about 25 s under ASan): labelled slow alone, since lama_test's extra LABELS do
-# not reach ctest.
-lama_test(e2e_physics_check_test LABEL slow
+# Every check runs (about 25 s under ASan): slow, and e2e like the other CLI tests.
+lama_test(e2e_physics_check_test LABEL slow LABELS e2e
   SOURCES e2e/physics_check_test.cc
   DEPS lama_cli_runner nlohmann_json::nlohmann_json)
 add_dependencies(e2e_physics_check_test lama)
