@@ -37,7 +37,7 @@ target_link_libraries(feedback_bench PRIVATE lama_options lama_feedback benchmar
 target_compile_definitions(feedback_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Monte-Carlo trials per second per core and the speed-up from one core to two (issue #10).
 add_executable(montecarlo_bench montecarlo_bench.cc)
-target_link_libraries(montecarlo_bench PRIVATE lama_montecarlo)
+target_link_libraries(montecarlo_bench PRIVATE lama_montecarlo lama_feedback)
 target_compile_definitions(montecarlo_bench PRIVATE LAMA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Assembly planner: plan time of the piston assembly, Fig 1.7 to Fig 1.8 (issue #8).
 add_executable(assembly_bench assembly_bench.cc)

@@ -1,10 +1,11 @@
 // Monte-Carlo throughput (issue #10: goal, a speed-up of at least 1.8 from one core to two): the
 // same study run with one worker and with two, each into a fresh store, on a fixed workload - the
-// rod-on-pin force-feedback program (scenarios/programs/rod_on_pin_force.llama) with default
-// noise, seed 1. The piston assembly replaces this workload once `lama compile` (issue #7)
-// produces its program. Prints trials per second, per core, and the speed-up.
+// whole piston assembly (scenarios/piston_assembly.yaml, Fig 1.8's plan compiled once by the
+// feedback planner before the timing) with default noise, seed 1; or, with --rod-on-pin, the
+// rod-on-pin force-feedback program (scenarios/programs/rod_on_pin_force.llama). Prints trials
+// per second, per core, and the speed-up.
 //
-//   build/release/bench/montecarlo_bench [TRIALS]      (default 16)
+//   build/release/bench/montecarlo_bench [TRIALS] [--rod-on-pin]   (default 8 trials; 16)
 //
 // On a shared machine the speed-up is only as good as the second core is free.
 
@@ -14,8 +15,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "engine/common/atomic_file.h"
 #include "engine/model/loader.h"
 #include "montecarlo/runner.h"
+#include "planner/feedback/compiler.h"
 
 namespace {
 
@@ -42,13 +45,42 @@ double Run(const mc::Study& study, int jobs) {
 
 int main(int argc, char** argv) {
   const std::string root = LAMA_SOURCE_DIR;
+  bool rod_on_pin = false;
+  int trials = 0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--rod-on-pin") {
+      rod_on_pin = true;
+    } else {
+      trials = std::max(2, std::atoi(argv[i]));
+    }
+  }
   mc::Study study;
   study.name = "montecarlo-bench";
-  study.scenario_path = root + "/scenarios/rod_on_pin.yaml";
-  study.scenario = std::make_shared<const lama::Scenario>(lama::LoadScenario(study.scenario_path));
-  study.trials = argc > 1 ? std::max(2, std::atoi(argv[1])) : 16;
   study.seed = 1;
-  study.arms = {mc::Arm{"force", root + "/scenarios/programs/rod_on_pin_force.llama", ""}};
+  if (rod_on_pin) {
+    study.scenario_path = root + "/scenarios/rod_on_pin.yaml";
+    study.arms = {mc::Arm{"force", root + "/scenarios/programs/rod_on_pin_force.llama", ""}};
+    study.trials = trials > 0 ? trials : 16;
+  } else {
+    study.scenario_path = root + "/scenarios/piston_assembly.yaml";
+    const lama::Scenario scenario = lama::LoadScenario(study.scenario_path);
+    const lama::StrategyLibrary library =
+        lama::StrategyLibrary::LoadDirectory(root + "/scenarios/strategies");
+    const lama::feedback::CompileResult c =
+        lama::feedback::Compile(scenario, library, {}, study.scenario_path);
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / "lama_mc_bench_piston";
+    std::filesystem::create_directories(dir);
+    const std::string program = (dir / "program.llama").string();
+    const std::string predictions = (dir / "predictions.json").string();
+    lama::WriteFileAtomically(program, c.program);
+    lama::WriteFileAtomically(predictions, c.predictions.dump(2) + "\n");
+    study.arms = {mc::Arm{"compiled", program, predictions}};
+    study.trials = trials > 0 ? trials : 8;
+  }
+  study.scenario = std::make_shared<const lama::Scenario>(lama::LoadScenario(study.scenario_path));
+  std::cout << fmt::format("{}: {} trials\n", study.scenario_path, study.trials);
   const double one = Run(study, 1);
   const double two = Run(study, 2);
   std::cout << fmt::format("speed-up 1 -> 2 cores: {:.2f}x (goal >= 1.8)\n", two / one);
