@@ -71,10 +71,10 @@ nlohmann::json ContactJson(const PredictedContact& c) {
           {"samples", c.samples}};
 }
 
-// The objects that stand in contact throughout a step's motions (docs/predictions.md,
-// "standing"), in `state`: every two parts joined by the fits made so far, the hand and the part it
-// holds, the vise and the part it clamps; added to `also` (a GRASP's or a PLACE-IN-VISE's pairs
-// before the step: the fingers or the jaws close on the part during it). Sorted, each pair once.
+// The objects that stand in contact (docs/predictions.md, "standing") in `state`: every two parts
+// joined by the fits made so far, the hand and the part it holds, the vise and the part it clamps;
+// with the pairs of `also` (the motion that changes the state - the fingers or the jaws closing or
+// opening - has both the state's before and after it). Sorted, each pair once.
 nlohmann::json StandingPairs(const PlanState& state,
                              const nlohmann::json& also = nlohmann::json::array()) {
   std::set<std::pair<std::string, std::string>> pairs;
@@ -257,12 +257,29 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       scenario_name);
   int line = 3;
   nlohmann::json ops = nlohmann::json::array();
+  // The plan's state, step by step (pick_place_steps.h).
+  PlanState state = InitialPlanState(scenario);
   // The motions' code and their predictions (docs/predictions.md), with the objects that stand
-  // in contact throughout them.
-  nlohmann::json standing = nlohmann::json::array();
+  // in contact throughout them: the state's before the step's motion `switch_label` (the fingers'
+  // CLOSE or OPEN, the jaws' CLAMP or OPEN-VISE), the state's after it from the next motion on,
+  // and both during it.
+  PlanState before = state;
+  std::string switch_label;
   auto emit = [&](std::size_t i, const std::vector<PlannedMotion>& planned) {
     nlohmann::json motions = nlohmann::json::array();
+    const nlohmann::json pairs_before = StandingPairs(before);
+    const nlohmann::json pairs_after = StandingPairs(state);
+    const nlohmann::json pairs_both = StandingPairs(state, pairs_before);
+    const std::string suffix = "/" + switch_label;
+    bool after_switch = false;
     for (const PlannedMotion& m : planned) {
+      const bool is_switch =
+          !switch_label.empty() && m.label.size() >= suffix.size() &&
+          m.label.compare(m.label.size() - suffix.size(), suffix.size(), suffix) == 0;
+      const nlohmann::json& standing = is_switch      ? pairs_both
+                                       : after_switch ? pairs_after
+                                                      : pairs_before;
+      if (is_switch) after_switch = true;
       int motion_line = 0;
       const std::string code = GenerateMotion(m, &line, &motion_line);
       text += code;
@@ -296,8 +313,6 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
     }
     return motions;
   };
-  // The plan's state, step by step (pick_place_steps.h).
-  PlanState state = InitialPlanState(scenario);
   bool table_frame = false;  // LOCAL-REF is T
   auto header = [&](std::size_t i, const AssemblyStep& step, const std::vector<std::string>& notes,
                     const std::string& what) {
@@ -331,27 +346,30 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const AssemblyStep& step = steps[i];
     const AssemblyStep* next = i + 1 < steps.size() ? &steps[i + 1] : nullptr;
-    standing = StandingPairs(state);
+    before = state;
+    switch_label.clear();
     if (step.op == "GRASP") {
       StepPlan sp = PlanGraspStep(&state, scenario, step, next, policy);
-      standing = StandingPairs(state, standing);  // the fingers close on the part
+      switch_label = "CLOSE";
       pick_place(i, step, std::move(sp),
                  "The hand picks the part up (thesis ch. IV: grasp, path).");
       continue;
     }
     if (step.op == "PLACE-IN-VISE") {
       StepPlan sp = PlanPlaceInViseStep(&state, scenario, step, policy);
-      standing = StandingPairs(state, standing);  // the jaws close on the part
+      switch_label = "CLAMP";
       pick_place(i, step, std::move(sp), "The part is clamped in the vise's jaws.");
       continue;
     }
     if (step.op == "UNGRASP") {
       StepPlan sp = PlanUngraspStep(&state, scenario, step, policy);
+      switch_label = "OPEN";
       pick_place(i, step, std::move(sp), "The hand lets go and leaves the part where it is.");
       continue;
     }
     if (step.op == "REMOVE-FROM-VISE") {
       StepPlan sp = PlanRemoveFromViseStep(&state, scenario, step, policy);
+      switch_label = "OPEN-VISE";
       pick_place(i, step, std::move(sp), "The jaws open and the hand lifts what they held out.");
       continue;
     }

@@ -401,6 +401,26 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
                 push.count(hand_piston),
             4u);
   EXPECT_EQ(push.count(vise_pin), 0u);  // the vise was opened to take the piston out
+  // Within a step the pairs change at the motion that changes the state: the fingers touching the
+  // pin on the way down would be an accident, and so would the hand touching it once it let go.
+  auto motion = [&](const std::string& strategy, int nth, const std::string& last) {
+    std::set<Pair> pairs;
+    for (const nlohmann::json& op : r.predictions.at("operations")) {
+      if (op.at("strategy") != strategy || nth-- != 0) continue;
+      for (const nlohmann::json& m : op.at("motions")) {
+        const std::string label = m.at("label");
+        if (label.substr(label.rfind('/') + 1) != last || !m.contains("standing")) continue;
+        for (const nlohmann::json& p : m.at("standing")) pairs.emplace(p[0], p[1]);
+      }
+    }
+    return pairs;
+  };
+  EXPECT_EQ(motion("GRASP", 0, "DESCEND").count(hand_pin), 0u);
+  EXPECT_EQ(motion("GRASP", 0, "CLOSE").count(hand_pin), 1u);
+  EXPECT_EQ(motion("PLACE-IN-VISE", 0, "DESCEND").count(vise_pin), 0u);
+  EXPECT_EQ(motion("PLACE-IN-VISE", 0, "CLAMP").count(vise_pin), 1u);
+  EXPECT_EQ(motion("UNGRASP", 0, "OPEN").count(hand_pin), 1u);
+  EXPECT_EQ(motion("UNGRASP", 0, "RISE"), std::set<Pair>{vise_pin});
 }
 
 TEST(FeedbackCompileTest, PredictionsListEveryMotionAndContact) {
