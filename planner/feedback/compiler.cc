@@ -31,8 +31,13 @@ std::string_view Channel(Axis a) {
   }
 }
 
+// The PROG variable holding a stepped motion's threshold when a passed contact raises it.
+constexpr std::string_view kStepThreshold = "F";
+
 // The threshold expression: a parameter, as a torque at the arm for rotations.
 std::string Threshold(const PlannedMotion& m) {
+  if (m.pass_before && !m.pass_guard_parameter.empty() && m.step > 0)
+    return std::string(kStepThreshold);
   if (m.guard_force_n > 0) return fmt::format("{:.2f}", m.guard_force_n);
   if (m.axis == Axis::kRZ)
     return fmt::format("(* \"{}\" {} 0.0254)", m.guard_parameter, Num(m.torque_arm_in));
@@ -139,16 +144,27 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
     // The loop stops within a resolution step of the end (a shorter step would not move the
     // axis, and the reading would never get there) and after at most `steps` steps.
     const double resolution = m.resolution > 0 ? m.resolution : 0.001;
-    const int steps = static_cast<int>(std::ceil(std::abs(m.amount) / m.step)) + 1;
-    lines.push_back("(PROG (N)");
+    // A contact passed (pass_before) may cost a step short of E: allow for two.
+    const bool passing = m.pass_before && !m.pass_guard_parameter.empty();
+    const int steps =
+        static_cast<int>(std::ceil(std::abs(m.amount) / m.step)) + 1 + (passing ? 2 : 0);
+    lines.push_back(passing ? "(PROG (N F)" : "(PROG (N)");
     lines.push_back("  (SETQ N 0)");
+    if (passing)
+      lines.push_back(fmt::format("  (SETQ {} \"{}\")", kStepThreshold, m.guard_parameter));
     lines.push_back(" STEP");
     lines.push_back("  (SETQ N (+ N 1))");
     *motion_line = *line + static_cast<int>(lines.size()) + 1;
     lines.push_back(fmt::format("  (CHANGE {} BY ({} {} (- {} (GETMF '{}POS))){})", ax,
                                 up ? "MIN" : "MAX", Num(up ? m.step : -m.step), Num(m.end), ax,
                                 force));
-    lines.push_back("  (COND ((CONTACT?) (RETURN T)))");
+    if (passing) {
+      lines.push_back(fmt::format("  (COND ((AND (CONTACT?) ({} (GETMF '{}POS) {})) (RETURN T)))",
+                                  up ? ">" : "<", ax, Num(*m.pass_before)));
+      lines.push_back(fmt::format("  (COND ((CONTACT?) (SETQ {} \"{}\")))", kStepThreshold,
+                                  m.pass_guard_parameter));
+    } else
+      lines.push_back("  (COND ((CONTACT?) (RETURN T)))");
     lines.push_back(fmt::format("  (COND ((AND ({} (GETMF '{}POS) {}) (< N {})) (GO STEP))))",
                                 up ? "<" : ">", ax,
                                 Num(up ? m.end - resolution : m.end + resolution), steps));

@@ -78,8 +78,13 @@ struct PlannedMotion {
   // LLAMA gives no speed, and a force move must be as slow as the servos that comply with it.
   bool unguarded = false;  // no force test (opening the fingers: G has no force channel)
   double step = 0.0;
-  double resolution = 0.0;    // the axis's resolution (in), where the steps stop short of the end
-  bool must_contact = false;  // a desired contact is the goal: (T (ERROR)) if it is missed
+  double resolution = 0.0;  // the axis's resolution (in), where the steps stop short of the end
+  // Stepped motions: a contact that stops a step before this reading (on the motion's near side)
+  // cannot be the desired one; the loop steps on past it (two extra steps allow for it), the
+  // later steps guarded by `pass_guard_parameter` instead of `guard_parameter`.
+  std::optional<double> pass_before;
+  std::string pass_guard_parameter;
+  bool must_contact = false;         // a desired contact is the goal: (T (ERROR)) if it is missed
   std::string expected_termination;  // "POSITION" or "FORCE"
   std::vector<PredictedContact> contacts;
   std::vector<std::string> explain;  // why each number was chosen (--explain)

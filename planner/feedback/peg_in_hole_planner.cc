@@ -709,16 +709,23 @@ class Planner {
         Interval(wall, wall)
             .Hull(Interval(wall_at(landed_range_.lo), wall_at(landed_range_.lo)))
             .Hull(Interval(wall_at(landed_range_.hi), wall_at(landed_range_.hi)));
-    // The peg's axis is known to the lateral uncertainty E; the rim riding up the edge (a wedge)
-    // pushes the hole on by up to E more before the force shows (x gives way only as fast as its
-    // servo): the contact range is the wall +- 2E, and the motion may go that far past it.
+    // The peg's axis is known to the lateral uncertainty E (and its end to the swing of the fixed
+    // part's angle); the rim riding up the edge (a wedge) pushes the hole on by up to E more
+    // before the force shows (x gives way only as fast as its servo): the contact range is the
+    // wall - (E + swing) .. + (2E + swing), and the motion may go that far past it. Before that
+    // the far wall cannot be met: what stops a step there is the peg's end catching in the mouth
+    // as it drops in (squeezed between the hole's sides across the slide, seed 9 of the piston
+    // assembly: 0.3-0.5 N again at each retry), and the slide steps on past it, guarded by the
+    // force MATE presses the wall with next ("maintain-contact"), which the wall reaches (it
+    // stops the slide) and the catch does not.
     const double E = Lateral();
     PlannedMotion m = NewMotion(e, Axis::kY);
     PredictedContact pc;
     pc.moving = FeatureName{Moving().part_name, Moving().component_name, "SIDE"};
     pc.world = FeatureName{Fixed().part_name, Fixed().component_name, "SIDE"};
     const double sw = setup_.uncertainty.fixed_swing;
-    pc.axis_range = Interval(walls.lo - 2 * E - sw, walls.hi + 2 * E + sw);
+    pc.axis_range = sign > 0 ? Interval(walls.lo - E - sw, walls.hi + 2 * E + sw)
+                             : Interval(walls.lo - 2 * E - sw, walls.hi + E + sw);
     pc.role = ContactRole::kDesired;
     pc.unavoidable = true;
     m.contacts.push_back(pc);
@@ -739,6 +746,8 @@ class Planner {
     m.before.push_back(
         fmt::format("(CHANGE X BY {} WITH (XFORCE = \"landing-force\"))", Num(backoff_ + E)));
     side_sign_ = sign;
+    side_contact_ = out_->motions.size();
+    side_pass_before_ = sign > 0 ? pc.axis_range.lo : pc.axis_range.hi;
     m.explain.push_back(fmt::format(
         "back onto the face with the landing force, which stays on (Fig 5.2's FX=); move y {} "
         "towards the axis of the fit (up to {:.4g} in), in steps of E = {:.4g} with z complying",
@@ -746,7 +755,7 @@ class Planner {
     m.explain.push_back(fmt::format(
         "tilted by {:.4g} rad with its center {:.4g} before the face, the hole's far wall meets "
         "[{}]'s edge at y = ({:.4g} + x sin t) / cos t - {:.4g} = {}{}; the contact may begin "
-        "within 2E{} of it, [{}, {}], and the motion goes to {}",
+        "from E{} before it to 2E{} after it, [{}, {}], and the motion goes to {}",
         tilt, -x, Fixed().part_name, Moving().radius, std::min(Fixed().radius, Moving().radius),
         Num(wall),
         walls.hi - walls.lo > 1e-9
@@ -758,7 +767,8 @@ class Planner {
         sw > 0 ? fmt::format(" + the swing {:.4g} of [{}]'s end over its placement's angle", sw,
                              Fixed().part_name)
                : std::string(),
-        Num(pc.axis_range.lo), Num(pc.axis_range.hi), Num(m.end)));
+        sw > 0 ? std::string(" + the swing") : std::string(), Num(pc.axis_range.lo),
+        Num(pc.axis_range.hi), Num(m.end)));
     pos_.x() += backoff_;
     pose_ = Translated(sim_, pose_, 0, backoff_sim_);
     out_->motions.push_back(std::move(m));
@@ -774,6 +784,19 @@ class Planner {
       Heads(*spec.force, &tests);
       for (const sexpr::Node* t : tests) {
         std::string text = t->ToString();
+        if (t->size() == 3 && (*t)[0].IsSymbol("YFORCE") && (*t)[2].IsString() &&
+            side_contact_ < out_->motions.size()) {
+          // The side contact's steps on past a catch are guarded by the force this turn keeps.
+          PlannedMotion& side = out_->motions[side_contact_];
+          side.pass_before = side_pass_before_;
+          side.pass_guard_parameter = ToLower((*t)[2].text);
+          side.explain.push_back(fmt::format(
+              "a step stopped before {} cannot be the far wall (the peg's end catches in the "
+              "mouth as it drops in, squeezed across the slide): the slide steps on, guarded by "
+              "\"{}\", the force the turn back keeps, which the wall reaches and the catch does "
+              "not",
+              Num(side_pass_before_), side.pass_guard_parameter));
+        }
         if (t->size() == 3 && (*t)[0].IsSymbol("YFORCE") && (*t)[2].IsString() && side_sign_ < 0)
           text = fmt::format("(YFORCE = (- \"{}\"))", ToLower((*t)[2].text));
         else if (t->size() == 3 && (*t)[2].IsString())
@@ -796,6 +819,28 @@ class Planner {
     pos_ = Eigen::Vector3d(pos_.x(), 0, 0);
     pos_.y() = setup_.p_R_start.y();
     pos_.z() = setup_.p_R_start.z();
+    // Then the hole is on the peg: its center reads on the fit's axis within where that axis may
+    // be (E, and the swing of the fixed part's end), the clearance and two resolution steps. A
+    // hole turned back beside the peg (the slide stopped short of the wall, or friction dragged
+    // it across) is caught here, before the push slides it off.
+    {
+      const AxisSpec& y = scenario_.robot.axis(Axis::kY);
+      const double tol =
+          Lateral() + setup_.uncertainty.fixed_swing + setup_.radial_clearance + 2 * y.resolution;
+      m.after.push_back(
+          fmt::format("(COND ((> (ABS (- (GETMF 'YPOS) {})) {}) (ERROR \"{}: the hole is not on "
+                      "the peg: stopped at Y\" "
+                      "(GETMF 'YPOS))))",
+                      Num(pos_.y()), Num(tol), m.label));
+      m.explain.push_back(fmt::format(
+          "then the hole is on the peg: y reads {} within {:.4g} = E {:.4g}{} + clearance {:.4g} "
+          "+ 2 x resolution, or it is an ERROR",
+          Num(pos_.y()), tol, Lateral(),
+          setup_.uncertainty.fixed_swing > 0
+              ? fmt::format(" + the swing {:.4g}", setup_.uncertainty.fixed_swing)
+              : std::string(),
+          setup_.radial_clearance));
+    }
     // On the peg: across the fit only the clearance is left, in angle what the RFORCE servo
     // complies with; along it the positioning accuracy stays.
     sim_.sampling.lateral = setup_.radial_clearance * 0.5;
@@ -1043,6 +1088,10 @@ class Planner {
   double z0_ = 0.0;
   int edges_ = 0;
   double side_sign_ = 1.0;
+  // The side contact motion (index into out_->motions; none yet: npos) and the reading before
+  // which its contact cannot be the far wall.
+  std::size_t side_contact_ = static_cast<std::size_t>(-1);
+  double side_pass_before_ = 0.0;
   bool mated_ = false;
 };
 

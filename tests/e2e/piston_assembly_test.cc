@@ -88,11 +88,10 @@ TEST_P(PistonRunTest, ReachesTheGoalWithEveryDesiredContactObserved) {
   EXPECT_EQ(missed, 0);
 }
 
-// Seed 9 is left out: there MATE's CONTACT meets the hole's side 0.022 in before its far wall
-// (the pin's tip in the curved mouth), MATE turns the hole back off the pin, and the check after
-// the push (PUSH-INTO/PUSH/ON-PEG+) stops the program with a located ERROR: the strategy's rare
-// failure (3 of 200 Monte-Carlo trials fail, docs/strategies.md), not yet mended.
-INSTANTIATE_TEST_SUITE_P(Seeds, PistonRunTest, ::testing::Values(1, 2, 3, 4, 5, 6, 7, 8, 10));
+// Seed 9: MATE's CONTACT meets a catch 0.022 in before the far wall (the pin's end squeezed in the
+// curved mouth); the slide steps on past it under "maintain-contact" (docs/strategies.md). Before
+// that it stopped there, turned the hole back off the pin, and failed the check after the push.
+INSTANTIATE_TEST_SUITE_P(Seeds, PistonRunTest, ::testing::Range(1, 11));
 
 // Issue #9: each fault kind, invisible to the planner, ends the piston run with exit 1 and a
 // result.json error located at the generated check that caught it, its message naming the plan
@@ -133,14 +132,14 @@ TEST_P(PistonFaultTest, IsCaughtByAGeneratedCheck) {
 // What each fault breaks, seed 1: the piston placed 0.05 in off in y (its declared uncertainty is
 // 0.02) meets the descending fingers; without the pin the fingers close on nothing; a grip a
 // twentieth as strong lets the piston slip in the hand, so the last push ends outside its range;
-// five times the friction stops the piston short on the pin while it is mated.
+// with five times the friction MATE's turn back drags the hole 0.15 in across, off the pin.
 INSTANTIATE_TEST_SUITE_P(
     Faults, PistonFaultTest,
     ::testing::Values(
         Fault{"offset:PISTON=0,0.05,0", "GRASP/PISTON/DESCEND touched something"},
         Fault{"missing:PISTON-PIN", "GRASP/PISTON-PIN: the fingers closed on nothing"},
         Fault{"grip:0.05", "PUSH-INTO/PISTON-PIN/PUSH touched outside"},
-        Fault{"friction:5", "INSERT/DO/PEG-IN-HOLE/MATE/MATE/CONTACT touched outside"}),
+        Fault{"friction:5", "INSERT/DO/PEG-IN-HOLE/MATE/MATE/MATE: the hole is not on the peg"}),
     [](const ::testing::TestParamInfo<Fault>& param) {
       std::string name = param.param.inject;
       for (char& ch : name)

@@ -264,7 +264,7 @@ TEST(FeedbackCompileTest, MateScansWithTheApproachForceAndSlidesInSteps) {
   }
   // CONTACT: a PROG loop of steps of E with z complying, ending within 2E past the wall.
   const std::string side = CodeOf(r, "MATE/MATE/CONTACT");
-  EXPECT_NE(side.find("(PROG (N)"), std::string::npos) << side;
+  EXPECT_NE(side.find("(PROG (N F)"), std::string::npos) << side;
   EXPECT_NE(side.find("(ZFORCE = 0.)"), std::string::npos) << side;
   EXPECT_NE(side.find("(GO STEP)"), std::string::npos) << side;
   const PlannedMotion& c = MotionEnding(r, "MATE/MATE/CONTACT");
@@ -272,19 +272,45 @@ TEST(FeedbackCompileTest, MateScansWithTheApproachForceAndSlidesInSteps) {
   ASSERT_EQ(c.contacts.size(), 1u);
   EXPECT_EQ(c.contacts[0].moving.ToString(), "PISTON-ROD/PIN-END-HOLE/SIDE");
   EXPECT_EQ(c.contacts[0].world.ToString(), "PISTON-PIN/PIN/SIDE");
-  // The wall (mid-range) from the two cylinders: (0.081 + x sin 0.1) / cos 0.1 - 0.0805, x the
-  // landing's depth.
+  // The range: from E + the swing s before the wall to 2E + s after it (the slide goes +y).
+  ASSERT_GT(c.amount, 0);
+  const spatial::Interval range = c.contacts[0].axis_range;
+  const double swing = (range.hi - range.lo - 3 * c.step) / 2;
+  EXPECT_GE(swing, 0);
+  const double wall = range.lo + c.step + swing;
+  // The wall from the two cylinders: (0.081 + x sin 0.1) / cos 0.1 - 0.0805, x the landing's
+  // depth.
   const double landed = -0.0755;  // about: the tip's edge dips into the tilted mouth
-  EXPECT_NEAR(c.contacts[0].axis_range.Center(),
-              (0.081 + landed * std::sin(0.1)) / std::cos(0.1) - 0.0805, 2e-3);
+  EXPECT_NEAR(wall, (0.081 + landed * std::sin(0.1)) / std::cos(0.1) - 0.0805, 2e-3);
+  // A step stopped before the range is a catch, not the wall: the slide steps on, guarded by the
+  // force MATE's turn back keeps (its YFORCE servo in the strategy).
+  ASSERT_TRUE(c.pass_before.has_value());
+  EXPECT_DOUBLE_EQ(*c.pass_before, range.lo);
+  EXPECT_EQ(c.pass_guard_parameter, "maintain-contact");
+  EXPECT_NE(side.find("(YFORCE > F)"), std::string::npos) << side;
+  EXPECT_NE(side.find(fmt::format("(COND ((AND (CONTACT?) (> (GETMF 'YPOS) {:.4f})) (RETURN T)))",
+                                  range.lo)),
+            std::string::npos)
+      << side;
+  EXPECT_NE(side.find("(COND ((CONTACT?) (SETQ F \"maintain-contact\")))"), std::string::npos)
+      << side;
+  // After the turn back the hole's center reads on the fit's axis within E + the swing + the
+  // clearance 0.0005 + two resolution steps (0.001 in), or the hole is beside the peg.
+  const std::string turn = CodeOf(r, "MATE/MATE/MATE");
+  EXPECT_NE(turn.find(fmt::format("(COND ((> (ABS (- (GETMF 'YPOS) 0.0000)) {:.4f}) (ERROR "
+                                  "\"INSERT/DO/PEG-IN-HOLE/MATE/MATE/MATE: the hole is not on the "
+                                  "peg: stopped at Y\"",
+                                  c.step + swing + 0.0005 + 0.002)),
+            std::string::npos)
+      << turn;
   // A looser hole (0.081 -> 0.083) moves the wall out by 0.002 / cos(0.1).
   const CompileResult loose = CompileFile(VariantScenario(
       "clearance_wall",
       {{"radius: 0.081                                 # [T]\n        length: 0.16",
         "radius: 0.083                                 # [T]\n        length: 0.16"}}));
-  EXPECT_NEAR(MotionEnding(loose, "MATE/MATE/CONTACT").contacts.at(0).axis_range.Center() -
-                  c.contacts[0].axis_range.Center(),
-              0.002 / std::cos(0.1), 1e-3);
+  EXPECT_NEAR(
+      MotionEnding(loose, "MATE/MATE/CONTACT").contacts.at(0).axis_range.Center() - range.Center(),
+      0.002 / std::cos(0.1), 1e-3);
 }
 
 TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
