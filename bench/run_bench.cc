@@ -57,68 +57,50 @@ RunRequest PistonRequest(const fs::path& dir) {
   return r;
 }
 
-void Report(benchmark::State& state, double sim_s, double wall_s, bool goal) {
-  state.counters["sim_s"] = sim_s;
-  state.counters["wall_s"] = wall_s;
-  state.counters["sim_per_wall"] = wall_s > 0 ? sim_s / wall_s : 0;
-  state.counters["goal_met"] = goal ? 1 : 0;
-}
-
-void BM_RodOnPinRun(benchmark::State& state) {
-  const RunRequest req = Request();
-  const std::string out = (std::filesystem::temp_directory_path() / "lama_run_bench").string();
-  double sim = 0, wall = 0;
-  bool goal = false;
-  for (auto _ : state) {
-    const RunOutcome o = lama::cli::ExecuteRun(req, out);
-    sim += o.sim_time_s;
-    wall += o.wall_time_s;
-    goal = o.goal_met.value_or(false);
-  }
-  Report(state, sim / state.iterations(), wall / state.iterations(), goal);
-}
-BENCHMARK(BM_RodOnPinRun)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-
-void RunPiston(benchmark::State& state, bool video) {
-  const fs::path dir = fs::temp_directory_path() / "lama_run_bench_piston";
-  RunRequest req = PistonRequest(dir / "compiled");
-  req.render.frames = video;
-  req.render.video = video;
-  const std::string out = (dir / "out").string();
+// Runs `req` into `out` once per iteration (from an empty directory) and reports the means.
+void TimeRuns(benchmark::State& state, const RunRequest& req, const fs::path& out) {
   double sim = 0, wall = 0;
   bool goal = false;
   for (auto _ : state) {
     fs::remove_all(out);
-    const RunOutcome o = lama::cli::ExecuteRun(req, out);
+    const RunOutcome o = lama::cli::ExecuteRun(req, out.string());
     sim += o.sim_time_s;
     wall += o.wall_time_s;
     goal = o.goal_met.value_or(false);
-    state.counters["frames"] = o.frames;
+    if (req.render.frames) state.counters["frames"] = o.frames;
   }
-  Report(state, sim / state.iterations(), wall / state.iterations(), goal);
+  const double n = static_cast<double>(state.iterations());
+  state.counters["sim_s"] = sim / n;
+  state.counters["wall_s"] = wall / n;
+  state.counters["sim_per_wall"] = wall > 0 ? sim / wall : 0;
+  state.counters["goal_met"] = goal ? 1 : 0;
 }
-void BM_PistonRun(benchmark::State& state) { RunPiston(state, false); }
+
+RunRequest WithVideo(RunRequest r) {
+  r.render.frames = true;
+  r.render.video = true;
+  return r;
+}
+
+void BM_RodOnPinRun(benchmark::State& state) {
+  TimeRuns(state, Request(), fs::temp_directory_path() / "lama_run_bench");
+}
+BENCHMARK(BM_RodOnPinRun)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+fs::path PistonDir() { return fs::temp_directory_path() / "lama_run_bench_piston"; }
+
+void BM_PistonRun(benchmark::State& state) {
+  TimeRuns(state, PistonRequest(PistonDir() / "compiled"), PistonDir() / "out");
+}
 BENCHMARK(BM_PistonRun)->Unit(benchmark::kMillisecond)->Iterations(2);
-void BM_PistonRunWithVideo(benchmark::State& state) { RunPiston(state, true); }
+
+void BM_PistonRunWithVideo(benchmark::State& state) {
+  TimeRuns(state, WithVideo(PistonRequest(PistonDir() / "compiled")), PistonDir() / "out");
+}
 BENCHMARK(BM_PistonRunWithVideo)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_RodOnPinRunWithVideo(benchmark::State& state) {
-  RunRequest req = Request();
-  req.render.frames = true;
-  req.render.video = true;
-  const std::string out =
-      (std::filesystem::temp_directory_path() / "lama_run_bench_video").string();
-  double sim = 0, wall = 0;
-  bool goal = false;
-  for (auto _ : state) {
-    std::filesystem::remove_all(out);
-    const RunOutcome o = lama::cli::ExecuteRun(req, out);
-    sim += o.sim_time_s;
-    wall += o.wall_time_s;
-    goal = o.goal_met.value_or(false);
-    state.counters["frames"] = o.frames;
-  }
-  Report(state, sim / state.iterations(), wall / state.iterations(), goal);
+  TimeRuns(state, WithVideo(Request()), fs::temp_directory_path() / "lama_run_bench_video");
 }
 BENCHMARK(BM_RodOnPinRunWithVideo)->Unit(benchmark::kMillisecond)->Iterations(2);
 

@@ -324,7 +324,16 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       nlohmann::json cs = nlohmann::json::array();
       for (const PredictedContact& c : m.contacts) cs.push_back(ContactJson(c));
       mj["contacts"] = cs;
-      if (!standing.empty()) mj["standing"] = standing;
+      nlohmann::json pairs = standing;
+      if (!m.standing_also.empty()) {
+        std::set<std::pair<std::string, std::string>> all(m.standing_also.begin(),
+                                                          m.standing_also.end());
+        for (const nlohmann::json& p : standing)
+          all.emplace(p[0].get<std::string>(), p[1].get<std::string>());
+        pairs = nlohmann::json::array();
+        for (const auto& [a, b] : all) pairs.push_back(nlohmann::json::array({a, b}));
+      }
+      if (!pairs.empty()) mj["standing"] = pairs;
       motions.push_back(mj);
     }
     return motions;

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/common/source_location.h"
@@ -84,6 +85,9 @@ struct PlannedMotion {
   // later steps guarded by `pass_guard_parameter` instead of `guard_parameter`.
   std::optional<double> pass_before;
   std::string pass_guard_parameter;
+  // Objects that stand in contact throughout this motion besides what the plan's state joins
+  // (docs/predictions.md, "standing"): the two parts of an INSERT from its landing on.
+  std::vector<std::pair<std::string, std::string>> standing_also;
   bool must_contact = false;         // a desired contact is the goal: (T (ERROR)) if it is missed
   std::string expected_termination;  // "POSITION" or "FORCE"
   std::vector<PredictedContact> contacts;

@@ -190,6 +190,13 @@ class Planner {
     m.strategy_loc = e.step->loc;
     m.axis = axis;
     m.start = axis == Axis::kRZ ? r_ : pos_[axis == Axis::kX ? 0 : axis == Axis::kY ? 1 : 2];
+    // From the landing on, the hole's part rides on the peg's: their contacts are the insertion's
+    // own, allowed in every later motion (those a motion predicts are still matched first).
+    if (landed_) {
+      std::pair<std::string, std::string> pair(Moving().part_name, Fixed().part_name);
+      if (pair.second < pair.first) std::swap(pair.first, pair.second);
+      m.standing_also.push_back(pair);
+    }
     return m;
   }
 
@@ -615,6 +622,7 @@ class Planner {
     // The landing measured where the face is along x, to the x axis's resolution (V.2.1: a
     // contact reduces the uncertainty along its normal); across it nothing changed.
     sim_.sampling.approach = scenario_.robot.axis(Axis::kX).resolution;
+    landed_ = true;
     out_->motions.push_back(std::move(m));
   }
 
@@ -1091,6 +1099,7 @@ class Planner {
   // The side contact motion (index into out_->motions; none yet: npos) and the reading before
   // which its contact cannot be the far wall.
   std::size_t side_contact_ = static_cast<std::size_t>(-1);
+  bool landed_ = false;  // the landing is planned: the two parts touch from here on
   double side_pass_before_ = 0.0;
   bool mated_ = false;
 };

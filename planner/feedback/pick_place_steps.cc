@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
@@ -1002,6 +1003,9 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   // the peg's end is then flush with the hole's mouth.
   const double seated = touch + toward * d;
   const double push_end = seated + toward * (u_end + u_depth + 2 * res);
+  // The peg's end is pressed on the face from the touch on (docs/predictions.md, "standing").
+  std::pair<std::string, std::string> end_on_face(pp.name, "VISE");
+  if (end_on_face.second < end_on_face.first) std::swap(end_on_face.first, end_on_face.second);
   out.motions.push_back(GuardedMove(
       step, label + "/PUSH", axis, push_from, push_end, "inserting-force",
       DesiredContact(FeatureName{hole.part_name, "*", "*"}, face, seated, u_end + u_depth), policy,
@@ -1011,6 +1015,7 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
                   "push's depth {:.4g}); a stop before means it jammed",
                   pp.name, d, hole.part_name, hole.component_name, std::abs(o), free_play,
                   hole.part_name, Num(seated), u_end + u_depth, u_end, u_depth)));
+  out.motions.back().standing_also.push_back(end_on_face);
   // Grasped as it hung tilted on the clamped pin, the held part is turned in the fingers about
   // their closing direction: its rim meets the face before its side, and the peg stands out by
   // that. Pressed on with the force that turns it in the fingers - their friction's torque about
@@ -1056,6 +1061,7 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
               force, kMargin, held_part.name, mu_f, hm.grip_force_n, w, h, turn_nin, lever,
               state->held.hang_why, state->held.hang_tilt * lever));
       sq.guard_force_n = force;
+      sq.standing_also.push_back(end_on_face);
       out.motions.push_back(std::move(sq));
       pressed = squared;
     } else {

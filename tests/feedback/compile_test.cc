@@ -348,47 +348,41 @@ TEST(FeedbackCompileTest, AClearanceBeyondThePreReqIsInfeasible) {
   }
 }
 
-// Regenerate after an intended change (from the source directory):
-//   build/release/lama compile scenarios/rod_on_pin.yaml -o tests/feedback/golden/rod_on_pin.llama
-//     --predictions tests/feedback/golden/rod_on_pin.predictions.json
-TEST(FeedbackCompileTest, GoldenProgramAndPredictions) {
-  // `lama compile` as the regeneration command runs it (docs/strategies.md): the scenario has
-  // only a description, so the Assembly Planner completes it (INSERT, UNGRASP) first.
-  const fs::path dir = fs::temp_directory_path() / "lama_feedback_golden";
+// `lama compile` as the regeneration command runs it (docs/strategies.md), compared with the
+// checked-in program and predictions. Regenerate after an intended change (from the source
+// directory), for NAME rod_on_pin and piston_assembly:
+//   build/release/lama compile scenarios/NAME.yaml -o tests/feedback/golden/NAME.llama
+//     --predictions tests/feedback/golden/NAME.predictions.json
+// rod_on_pin has only a description, so the Assembly Planner completes it (INSERT, UNGRASP)
+// first; piston_assembly is the whole piston plan (Fig 1.8's thirteen steps, 80 motions).
+class FeedbackGoldenTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(FeedbackGoldenTest, ProgramAndPredictions) {
+  const std::string name = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("lama_feedback_golden_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   const testing::CliResult r =
-      testing::RunLama({"compile", "scenarios/rod_on_pin.yaml", "-o", (dir / "p.llama").string(),
+      testing::RunLama({"compile", "scenarios/" + name + ".yaml", "-o", (dir / "p.llama").string(),
                         "--predictions", (dir / "p.json").string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(ReadFile((dir / "p.llama").string()),
-            ReadFile(Src("tests/feedback/golden/rod_on_pin.llama")));
+            ReadFile(Src("tests/feedback/golden/" + name + ".llama")));
   EXPECT_EQ(ReadFile((dir / "p.json").string()),
-            ReadFile(Src("tests/feedback/golden/rod_on_pin.predictions.json")));
+            ReadFile(Src("tests/feedback/golden/" + name + ".predictions.json")));
 }
 
-// The whole piston plan (Fig 1.8's thirteen steps, 80 motions). Regenerate after an intended
-// change (from the source directory):
-//   build/release/lama compile scenarios/piston_assembly.yaml
-//     -o tests/feedback/golden/piston_assembly.llama
-//     --predictions tests/feedback/golden/piston_assembly.predictions.json
-TEST(FeedbackCompileTest, GoldenPistonProgramAndPredictions) {
-  const fs::path dir = fs::temp_directory_path() / "lama_feedback_golden_piston";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const testing::CliResult r =
-      testing::RunLama({"compile", "scenarios/piston_assembly.yaml", "-o",
-                        (dir / "p.llama").string(), "--predictions", (dir / "p.json").string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(ReadFile((dir / "p.llama").string()),
-            ReadFile(Src("tests/feedback/golden/piston_assembly.llama")));
-  EXPECT_EQ(ReadFile((dir / "p.json").string()),
-            ReadFile(Src("tests/feedback/golden/piston_assembly.predictions.json")));
-}
+INSTANTIATE_TEST_SUITE_P(Scenarios, FeedbackGoldenTest,
+                         ::testing::Values("rod_on_pin", "piston_assembly"),
+                         [](const ::testing::TestParamInfo<const char*>& p) {
+                           return std::string(p.param);
+                         });
 
 // The objects standing in contact through each step (docs/predictions.md) follow the plan's state:
 // the hand and what it grasps or holds, the vise and what it clamps, and the parts each INSERT
-// has fitted together - not during that INSERT, whose contacts are predicted with their ranges.
+// has fitted together; and within a step the parts its motions press together: an INSERT's two
+// parts from its landing on, a PUSH-INTO's peg and the vise while the push presses its end on the
+// jaws.
 TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
   using Pair = std::pair<std::string, std::string>;
@@ -416,17 +410,15 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   EXPECT_EQ(step("PLACE-IN-VISE", 0), (std::set<Pair>{hand_pin, vise_pin}));
   EXPECT_EQ(step("UNGRASP", 0), (std::set<Pair>{hand_pin, vise_pin}));
   EXPECT_EQ(step("GRASP", 1), (std::set<Pair>{vise_pin, hand_piston}));
-  // The first INSERT puts the piston on the pin: during it the pair is not standing, after it is.
-  EXPECT_EQ(step("INSERT", 0).count(pin_piston), 0u);
+  // The first INSERT puts the piston on the pin: after it the pair stands (and within it from
+  // the landing on, below).
   EXPECT_EQ(step("UNGRASP", 1).count(pin_piston), 1u);
   // The rod goes onto the pin inside the piston: then all three stand together.
-  EXPECT_EQ(step("INSERT", 1).count(pin_rod), 0u);
   EXPECT_EQ(step("INSERT", 1).count(pin_piston), 1u);
   const std::set<Pair>& push = step("PUSH-INTO", 0);
   EXPECT_EQ(push.count(pin_rod) + push.count(rod_piston) + push.count(pin_piston) +
                 push.count(hand_piston),
             4u);
-  EXPECT_EQ(push.count(vise_pin), 0u);  // the vise was opened to take the piston out
   // Within a step the pairs change at the motion that changes the state: the fingers touching the
   // pin on the way down would be an accident, and so would the hand touching it once it let go.
   auto motion = [&](const std::string& strategy, int nth, const std::string& last) {
@@ -447,6 +439,22 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   EXPECT_EQ(motion("PLACE-IN-VISE", 0, "CLAMP").count(vise_pin), 1u);
   EXPECT_EQ(motion("UNGRASP", 0, "OPEN").count(hand_pin), 1u);
   EXPECT_EQ(motion("UNGRASP", 0, "RISE"), std::set<Pair>{vise_pin});
+  // The vise was opened to take the piston out; it stands on the pin again only where the push
+  // presses the pin's end on the jaws' face (below).
+  EXPECT_EQ(motion("PUSH-INTO", 0, "DESCEND").count(vise_pin), 0u);
+  EXPECT_EQ(motion("PUSH-INTO", 0, "PUSH").count(vise_pin), 1u);
+  EXPECT_EQ(motion("PUSH-INTO", 0, "SQUARE").count(vise_pin), 1u);
+  EXPECT_EQ(motion("PUSH-INTO", 0, "BACK-OFF").count(vise_pin), 0u);
+  // An INSERT's two parts stand in contact from its landing on: the hole's rim rides on the
+  // peg's face through MATE, and the push slides it along the peg. Before, a touch is an accident.
+  for (const char* last : {"TRAVEL-X", "DESCEND", "ROTATE", "SHIFT", "LANDING"}) {
+    EXPECT_EQ(motion("INSERT", 0, last).count(pin_piston), 0u) << last;
+    EXPECT_EQ(motion("INSERT", 1, last).count(pin_rod), 0u) << last;
+  }
+  for (const char* last : {"EDGE+", "EDGE-", "CENTER", "CONTACT", "MATE", "PUSH"}) {
+    EXPECT_EQ(motion("INSERT", 0, last).count(pin_piston), 1u) << last;
+    EXPECT_EQ(motion("INSERT", 1, last).count(pin_rod), 1u) << last;
+  }
 }
 
 TEST(FeedbackCompileTest, PredictionsListEveryMotionAndContact) {
