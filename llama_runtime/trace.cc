@@ -75,7 +75,8 @@ json ToJson(const MotionRecord& r, const RobotModel& robot) {
                           {"b", c.b},
                           {"max_force_n", c.max_force_n},
                           {"first_time_s", c.first_time_s},
-                          {"axes_at_first", AxesToJson(c.axes_at_first, robot)}});
+                          {"axes_at_first", AxesToJson(c.axes_at_first, robot)},
+                          {"readings_at_first", AxesToJson(c.readings_at_first, robot)}});
     }
     // Each part's true pose at the end: position (in) and rotation as a quaternion (w x y z).
     json poses = json::array();

@@ -82,8 +82,10 @@ ValidationReport Validate(const Predictions& predictions,
         for (std::size_t k = 0; k < pm->contacts.size(); ++k) {
           const PredictedContact& p = pm->contacts[k];
           if (!PairMatches(p, o)) continue;
-          const double value = p.local_ref ? LocalValue(rec, o.axes_at_first, p.axis)
-                                           : o.axes_at_first[static_cast<std::size_t>(p.axis)];
+          // The ranges are in the axes as the program reads them (the true axes differ by the
+          // positioning error, up to the axis's accuracy).
+          const double value = p.local_ref ? LocalValue(rec, o.readings_at_first, p.axis)
+                                           : o.readings_at_first[static_cast<std::size_t>(p.axis)];
           v.axis_value = value;
           if (value < p.min - tolerance || value > p.max + tolerance) continue;
           v.prediction = static_cast<int>(k);

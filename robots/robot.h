@@ -103,8 +103,10 @@ struct MotionResult {
 struct ObservedContact {
   std::string a;  // "PART/COMPONENT/FEATURE", "HAND/FINGER+/...", "TABLE/TOP", ...
   std::string b;
-  double max_force_n = 0.0;    // largest normal force seen during the motion
-  AxisValues axes_at_first{};  // true axis values when it began
+  double max_force_n = 0.0;        // largest normal force seen during the motion
+  AxisValues axes_at_first{};      // true axis values when it began
+  AxisValues readings_at_first{};  // the axes as the controller read them then (what the
+                                   // predicted ranges are written in)
   double first_time_s = 0.0;
 };
 

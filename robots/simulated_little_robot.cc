@@ -71,6 +71,7 @@ struct SimulatedLittleRobot::Motion {
   struct Seen {
     double max_force = 0.0;
     AxisValues axes{};
+    AxisValues readings{};
     double first_time = 0.0;
   };
   std::map<std::pair<SurfaceId, SurfaceId>, Seen> contacts;
@@ -683,10 +684,12 @@ void SimulatedLittleRobot::RecordContacts(Motion* motion) {
       r.last_time = world_->time_s();
       r.max_force = force;
       r.axes = TrueAxes();
+      r.readings = ReadAxes();
     }
     auto [it, inserted] = motion->contacts.try_emplace(key);
     if (inserted) {
       it->second.axes = TrueAxes();
+      it->second.readings = ReadAxes();
       it->second.first_time = world_->time_s();
     }
     it->second.max_force = std::max(it->second.max_force, force);
@@ -753,6 +756,7 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
       if (recent.last_time < world_->time_s() - 0.005) continue;
       Motion::Seen& seen = motion.at_start[key];
       seen.axes = recent.axes;
+      seen.readings = recent.readings;
       seen.first_time = recent.last_time;
       seen.max_force = recent.max_force;
     }
@@ -849,6 +853,7 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
     oc.b = world_->SurfaceName(key.second);
     oc.max_force_n = seen.max_force;
     oc.axes_at_first = seen.axes;
+    oc.readings_at_first = seen.readings;
     oc.first_time_s = seen.first_time;
     last_contacts_.push_back(std::move(oc));
   }

@@ -207,6 +207,7 @@ class SimulatedLittleRobot : public Robot, public GroundTruth {
     double last_time = 0.0;
     double max_force = 0.0;
     AxisValues axes{};
+    AxisValues readings{};
   };
   std::map<std::pair<physics::SurfaceId, physics::SurfaceId>, RecentContact> recent_contacts_;
   std::vector<RigidTransform> initial_poses_;  // true initial pose of every part

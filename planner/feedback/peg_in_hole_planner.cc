@@ -1046,11 +1046,21 @@ class Planner {
               e.step->loc.ToString(), e.Label(), slides->explanation, guard, Num(m.end),
               Num(fits.lo), Num(fits.hi)));
         m.must_contact = false;
-        m.expected_termination = "POSITION";
+        // ... or, where that part holds after all (its static friction on the peg, seen once in
+        // 200 piston trials: the rod stalled 0.004 in short, pressing it with 4 N), by TIME on it,
+        // inside FITS-IN too; stalled before that contact can begin, it jammed.
+        m.expected_termination = "POSITION|TIME";
+        const double res = scenario_.robot.axis(Axis::kX).resolution;
+        const double short_of = stop.axis_range.lo - 2 * res;
+        m.after.push_back(fmt::format(
+            "(COND ((< (GETMF 'XPOS) {}) (ERROR \"{}: stuck short of the fit\" (GETMF 'XPOS))))",
+            Num(short_of), e.Label()));
         m.explain.push_back(fmt::format(
             "{}, less than the inserting force {:.3g} N: {} may push it along, so the push ends "
-            "by position at {} (FITS-IN holds there), touching or not",
-            slides->explanation, guard, stop.moving.ToString(), Num(m.end)));
+            "by position at {} (FITS-IN holds there), touching or not, or by TIME on it where it "
+            "holds; a reading short of {} (the contact's range less two resolution steps) means "
+            "it jammed",
+            slides->explanation, guard, stop.moving.ToString(), Num(m.end), Num(short_of)));
       }
     } else {
       m.end = fits.lo + E;

@@ -818,14 +818,17 @@ TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
         std::abs(ContactCenter(r, "PUSH-INTO/PISTON-PIN/PUSH") - push->at("start").get<double>()));
     EXPECT_GT(pushes.back(), pin_length - depth) << depth;
     // The rod's last push would end on the piston's boss, but the piston only hangs on the pin and
-    // gives way long before the inserting force: it ends by position.
+    // gives way long before the inserting force: it ends by position (or by TIME where the piston
+    // holds after all), and a reading short of the contact's range means it jammed.
     for (const nlohmann::json& op : r.predictions.at("operations"))
       for (const nlohmann::json& m : op.at("motions"))
         if (m.at("label") == "INSERT/DO/PEG-IN-HOLE/INSERT/PUSH-INTO/PUSH" &&
             m.at("plan_step").at("form").get<std::string>().find("ROD") != std::string::npos) {
           EXPECT_FALSE(m.at("must_contact").get<bool>());
-          EXPECT_EQ(m.at("expected_termination"), "POSITION");
+          EXPECT_EQ(m.at("expected_termination"), "POSITION|TIME");
         }
+    EXPECT_NE(r.program.find("INSERT/DO/PEG-IN-HOLE/INSERT/PUSH-INTO/PUSH: stuck short of the fit"),
+              std::string::npos);
     EXPECT_NE(r.program.find("(PUSH-INTO OBJ: [PISTON-PIN]"), std::string::npos);
     // The last UNGRASP: nothing but the hand holds the piston now, so it is first put down where
     // it started on the table (over its axis: the grasp is PGSET[1]) and lowered onto it.

@@ -25,6 +25,7 @@ ObservedContact Seen(const std::string& a, const std::string& b, double x) {
   c.a = a;
   c.b = b;
   c.axes_at_first[static_cast<std::size_t>(Axis::kX)] = x;
+  c.readings_at_first = c.axes_at_first;
   return c;
 }
 
@@ -54,6 +55,21 @@ TEST(ValidationTest, AContactInItsRangeMatchesInEitherOrder) {
   EXPECT_EQ(r.unexpected, 0);
   EXPECT_EQ(r.missed, 0);
   EXPECT_TRUE(r.passed());
+}
+
+// The predicted ranges are in the axes as the program reads them; the true axes differ by the
+// positioning error. A contact the controller read inside the range matches wherever the carriage
+// truly was, and one it read outside does not.
+TEST(ValidationTest, ContactsAreJudgedByTheReadingsNotTheTrueAxes) {
+  ObservedContact read_in = Seen("PIN/PIN/TOP", "ROD/END/BOTTOM", 1.05);
+  read_in.axes_at_first[static_cast<std::size_t>(Axis::kX)] = 1.2;  // 0.15 in of error
+  EXPECT_EQ(Validate(Landing(), {Record(1, 2, Termination::kForce, {read_in})}, 0.0).matched, 1);
+  ObservedContact read_out = Seen("PIN/PIN/TOP", "ROD/END/BOTTOM", 1.05);
+  read_out.readings_at_first[static_cast<std::size_t>(Axis::kX)] = 1.2;
+  const ValidationReport r =
+      Validate(Landing(), {Record(1, 2, Termination::kForce, {read_out})}, 0.0);
+  EXPECT_EQ(r.matched, 0);
+  EXPECT_EQ(r.missed, 1);
 }
 
 TEST(ValidationTest, OutOfRangeIsUnexpectedAndTheDesiredOneMissed) {
