@@ -134,13 +134,15 @@ double KinematicRobot::Quantize(Axis a, double v) const {
   return steps * res + 0.0;
 }
 
-AxisValues KinematicRobot::ReadAxes() const {
+AxisValues KinematicRobot::ReadAxes() const { return ReadingsOf(q_); }
+
+AxisValues KinematicRobot::ReadingsOf(const AxisValues& q) const {
   AxisValues out{};
   for (int i = 0; i < kAxisCount; ++i) {
     const Axis a = static_cast<Axis>(i);
     if (!model_.HasAxis(a)) continue;
     const auto k = static_cast<std::size_t>(i);
-    out[k] = Quantize(a, q_[k] - error_[k]);
+    out[k] = Quantize(a, q[k] - error_[k]);
   }
   return out;
 }
@@ -202,11 +204,7 @@ void KinematicRobot::NoteContacts(const AxisValues& q, double time_s) {
       if (face < 6 && !o.a_feature[face].empty()) c.a += "/" + o.a_feature[face];
       if (face < 6 && !o.b_feature[face].empty()) c.b += "/" + o.b_feature[face];
       c.axes_at_first = q;
-      for (int k = 0; k < kAxisCount; ++k) {
-        const Axis a = static_cast<Axis>(k);
-        const auto j = static_cast<std::size_t>(k);
-        if (model_.HasAxis(a)) c.readings_at_first[j] = Quantize(a, q[j] - error_[j]);
-      }
+      c.readings_at_first = ReadingsOf(q);
       c.first_time_s = time_s;
       contact_of_obstacle_[i] = static_cast<int>(contacts_.size());
       contacts_.push_back(std::move(c));

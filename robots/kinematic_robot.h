@@ -107,6 +107,8 @@ class KinematicRobot : public Robot, public GroundTruth {
   void NoteContacts(const AxisValues& q, double time_s);
   bool Stalled(const ForceReading& f) const;
   double Quantize(Axis a, double v) const;
+  // The axes `q` (true, with the hidden error) as the controller reads them.
+  AxisValues ReadingsOf(const AxisValues& q) const;
   void RefreshObstacles();
 
   RobotModel model_;

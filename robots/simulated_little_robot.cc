@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
+#include <tuple>
+#include <utility>
 
 #include "engine/common/error.h"
 #include "engine/common/text.h"
@@ -667,6 +670,12 @@ void SimulatedLittleRobot::Step(Motion* motion) {
 void SimulatedLittleRobot::RecordContacts(Motion* motion) {
   const double dt = options_.world.time_step_s;
   const BodyId held = held_part_ >= 0 ? part_bodies_[static_cast<std::size_t>(held_part_)] : -1;
+  // The axes (true and as read) when these contacts were seen: taken once, on the first one.
+  std::optional<std::pair<AxisValues, AxisValues>> axes;
+  auto axes_now = [&]() -> const std::pair<AxisValues, AxisValues>& {
+    if (!axes) axes.emplace(TrueAxes(), ReadAxes());
+    return *axes;
+  };
   for (const Contact& c : world_->contacts()) {
     if (c.normal_impulse_ns <= 0) continue;
     // The hand's side (or what it holds) first, else the lower body.
@@ -683,13 +692,11 @@ void SimulatedLittleRobot::RecordContacts(Motion* motion) {
       RecentContact& r = recent_contacts_[key];
       r.last_time = world_->time_s();
       r.max_force = force;
-      r.axes = TrueAxes();
-      r.readings = ReadAxes();
+      std::tie(r.axes, r.readings) = axes_now();
     }
     auto [it, inserted] = motion->contacts.try_emplace(key);
     if (inserted) {
-      it->second.axes = TrueAxes();
-      it->second.readings = ReadAxes();
+      std::tie(it->second.axes, it->second.readings) = axes_now();
       it->second.first_time = world_->time_s();
     }
     it->second.max_force = std::max(it->second.max_force, force);

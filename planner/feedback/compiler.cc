@@ -36,8 +36,7 @@ constexpr std::string_view kStepThreshold = "F";
 
 // The threshold expression: a parameter, as a torque at the arm for rotations.
 std::string Threshold(const PlannedMotion& m) {
-  if (m.pass_before && !m.pass_guard_parameter.empty() && m.step > 0)
-    return std::string(kStepThreshold);
+  if (m.PassesEarlyContacts() && m.step > 0) return std::string(kStepThreshold);
   if (m.guard_force_n > 0) return fmt::format("{:.2f}", m.guard_force_n);
   if (m.axis == Axis::kRZ)
     return fmt::format("(* \"{}\" {} 0.0254)", m.guard_parameter, Num(m.torque_arm_in));
@@ -85,10 +84,7 @@ nlohmann::json StandingPairs(const PlanState& state,
   std::set<std::pair<std::string, std::string>> pairs;
   for (const nlohmann::json& p : also)
     pairs.emplace(p[0].get<std::string>(), p[1].get<std::string>());
-  auto add = [&](std::string a, std::string b) {
-    if (b < a) std::swap(a, b);
-    pairs.emplace(std::move(a), std::move(b));
-  };
+  auto add = [&](const std::string& a, const std::string& b) { pairs.insert(StandingPair(a, b)); };
   const SceneModel& scene = state.scene;
   for (std::size_t p = 0; p < scene.parts.size(); ++p) {
     for (const int q : state.Joined(static_cast<int>(p)))
@@ -145,7 +141,7 @@ std::string GenerateMotion(const PlannedMotion& m, int* line, int* motion_line) 
     // axis, and the reading would never get there) and after at most `steps` steps.
     const double resolution = m.resolution > 0 ? m.resolution : 0.001;
     // A contact passed (pass_before) may cost a step short of E: allow for two.
-    const bool passing = m.pass_before && !m.pass_guard_parameter.empty();
+    const bool passing = m.PassesEarlyContacts();
     const int steps =
         static_cast<int>(std::ceil(std::abs(m.amount) / m.step)) + 1 + (passing ? 2 : 0);
     lines.push_back(passing ? "(PROG (N F)" : "(PROG (N)");

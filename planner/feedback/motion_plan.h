@@ -56,6 +56,12 @@ struct ErrorQuestion {
 };
 
 // A single-axis motion, fully specified (V.3.2).
+// Two objects standing in contact, as docs/predictions.md writes them: the names sorted.
+inline std::pair<std::string, std::string> StandingPair(std::string a, std::string b) {
+  if (b < a) std::swap(a, b);
+  return {std::move(a), std::move(b)};
+}
+
 struct PlannedMotion {
   std::string label;            // "PEG-IN-HOLE/DROP/DROP-INTO/SHIFT"
   std::string plan_step;        // the plan step it comes from, e.g. "(INSERT OBJ1: ...)"
@@ -88,6 +94,8 @@ struct PlannedMotion {
   // Objects that stand in contact throughout this motion besides what the plan's state joins
   // (docs/predictions.md, "standing"): the two parts of an INSERT from its landing on.
   std::vector<std::pair<std::string, std::string>> standing_also;
+  // Whether the stepped loop steps on past a contact before `pass_before`.
+  bool PassesEarlyContacts() const { return pass_before && !pass_guard_parameter.empty(); }
   bool must_contact = false;         // a desired contact is the goal: (T (ERROR)) if it is missed
   std::string expected_termination;  // "POSITION" or "FORCE"
   std::vector<PredictedContact> contacts;

@@ -192,11 +192,7 @@ class Planner {
     m.start = axis == Axis::kRZ ? r_ : pos_[axis == Axis::kX ? 0 : axis == Axis::kY ? 1 : 2];
     // From the landing on, the hole's part rides on the peg's: their contacts are the insertion's
     // own, allowed in every later motion (those a motion predicts are still matched first).
-    if (landed_) {
-      std::pair<std::string, std::string> pair(Moving().part_name, Fixed().part_name);
-      if (pair.second < pair.first) std::swap(pair.first, pair.second);
-      m.standing_also.push_back(pair);
-    }
+    if (landed_) m.standing_also.push_back(StandingPair(Moving().part_name, Fixed().part_name));
     return m;
   }
 

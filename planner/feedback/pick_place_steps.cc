@@ -1004,8 +1004,7 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   const double seated = touch + toward * d;
   const double push_end = seated + toward * (u_end + u_depth + 2 * res);
   // The peg's end is pressed on the face from the touch on (docs/predictions.md, "standing").
-  std::pair<std::string, std::string> end_on_face(pp.name, "VISE");
-  if (end_on_face.second < end_on_face.first) std::swap(end_on_face.first, end_on_face.second);
+  const std::pair<std::string, std::string> end_on_face = StandingPair(pp.name, "VISE");
   out.motions.push_back(GuardedMove(
       step, label + "/PUSH", axis, push_from, push_end, "inserting-force",
       DesiredContact(FeatureName{hole.part_name, "*", "*"}, face, seated, u_end + u_depth), policy,
