@@ -260,7 +260,10 @@ json Summary(const json& study, const std::vector<TrialRecord>& trials,
         cell_values[r.cell] = v;
       }
     }
-    json arm = {{"name", name}, {"program", a.at("program")}};
+    // An arm without a program file runs the scenario's plan compiled for each world (lama
+    // compile): its program is null.
+    const std::string program = a.at("program").get<std::string>();
+    json arm = {{"name", name}, {"program", program.empty() ? json(nullptr) : json(program)}};
     arm.update(Rate(arm_s, arm_n));
     json cs = json::array();
     for (const auto& [cell, c] : cells) {
@@ -374,7 +377,13 @@ std::string SummaryText(const json& s) {
                          s);
   if (s.at("arms").size() > 1 || s.at("arms").at(0).at("cells").size() > 1) {
     for (const json& a : s.at("arms")) {
-      out += line("  arm " + a.at("name").get<std::string>(), a);
+      const json& program = a.at("program");
+      out += line(
+          fmt::format("  arm {} ({})", a.at("name").get<std::string>(),
+                      program.is_null()
+                          ? std::string("compiled by lama compile")
+                          : std::filesystem::path(program.get<std::string>()).filename().string()),
+          a);
       if (a.at("cells").size() < 2) continue;
       for (const json& c : a.at("cells")) out += line("    " + c.at("values").dump(), c);
     }

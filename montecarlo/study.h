@@ -15,11 +15,11 @@
 //   name: force-vs-position
 //   scenario: ../rod_on_pin.yaml       # relative to the study file
 //   seed: 1
-//   trials: 20                         # per arm and grid cell
+//   trials: 50                         # per arm and grid cell
 //   vary: {force-noise: normal(0.02, 0.005)}
 //   grid: {clearance: [0.0005, 0.001], accuracy: [0.005]}
 //   arms:
-//     - {name: force, program: ../programs/rod_on_pin_force.llama}
+//     - {name: force}                  # no program: the plan compiled per world (lama compile)
 //     - {name: position, program: ../programs/rod_on_pin_position.llama}
 
 #include <cstdint>

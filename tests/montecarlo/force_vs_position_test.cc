@@ -1,7 +1,9 @@
 // The thesis's central claim (I.1, V.1) measured by the shipped study
 // scenarios/studies/force_vs_position.yaml: at positional accuracy 0.005 in and 0.0005 in radial
-// clearance, the position-only program rarely succeeds and the force-feedback one nearly always
-// does, the two intervals apart. 80 trials: about 30 s on two cores (label slow_montecarlo).
+// clearance, the position-only program rarely succeeds (at most 15 %) and the force-feedback
+// program the feedback planner generates for the cell's world succeeds in at least 95 % of the
+// trials (issue #10), the two intervals apart. 200 trials: about 30 s on two cores (label
+// slow_montecarlo).
 
 #include <gtest/gtest.h>
 
@@ -29,6 +31,10 @@ TEST(ForceVsPosition, ForceFeedbackBeatsPositionOnlyAtTheThesisFit) {
   const nlohmann::json& force = s["arms"][0];
   const nlohmann::json& position = s["arms"][1];
   ASSERT_EQ(force["name"], "force");
+  // The force arm is generated (no program file: the plan compiled per world), the position arm
+  // the hand-written position-only program.
+  EXPECT_TRUE(force["program"].is_null()) << force.dump();
+  EXPECT_TRUE(position["program"].is_string()) << position.dump();
   // The cell of the thesis's figures: accuracy 0.005, clearance 0.0005.
   const auto thesis_cell = [](const nlohmann::json& arm) {
     for (const nlohmann::json& c : arm["cells"]) {
@@ -38,7 +44,8 @@ TEST(ForceVsPosition, ForceFeedbackBeatsPositionOnlyAtTheThesisFit) {
   };
   const nlohmann::json f = thesis_cell(force), p = thesis_cell(position);
   ASSERT_FALSE(f.is_null());
-  EXPECT_GE(f["success_rate"].get<double>(), 0.85) << f.dump();
+  EXPECT_GE(f["trials"].get<int>(), 50) << f.dump();
+  EXPECT_GE(f["success_rate"].get<double>(), 0.95) << f.dump();
   EXPECT_LE(p["success_rate"].get<double>(), 0.15) << p.dump();
   EXPECT_GT(f["ci95"][0].get<double>(), p["ci95"][1].get<double>());
 }

@@ -196,6 +196,7 @@ TEST(StudyFile, LoadsTheShippedStudy) {
   EXPECT_EQ(s.name, "force-vs-position");
   ASSERT_EQ(s.arms.size(), 2u);
   EXPECT_EQ(s.arms[0].name, "force");
+  EXPECT_TRUE(s.arms[0].program_path.empty());  // generated: lama compile, per world
   EXPECT_TRUE(fs::is_regular_file(s.arms[1].program_path));
   EXPECT_EQ(s.grid.size(), 2u);
   EXPECT_EQ(s.total_trials(), s.cells() * 2 * s.trials);
