@@ -35,27 +35,29 @@ namespace mc = lama::montecarlo;
 class CompiledPlans : public mc::ProgramSource {
  public:
   mc::TrialProgram Program(const mc::Arm& arm, const Scenario& scenario,
-                           const std::string& work_dir) override {
-    if (!arm.program_path.empty()) return mc::TrialProgram{arm.program_path, arm.predictions_path};
+                           const std::string& run_dir) override {
+    if (!arm.program_path.empty()) {
+      return mc::TrialProgram{arm.program_path, arm.predictions_path, ""};
+    }
     const StrategyLibrary library = StrategyLibrary::LoadDirectory(
         FindBesideScenario(scenario.file, "strategies", LAMA_DATA_DIR, "the strategy library"));
-    // Named by the arm and a hash of the world's plan text and program, beside the workers'
-    // directories: the same program has the same path in every worker, so a failing statement's
-    // location (trials.csv) does not depend on --jobs.
-    const std::filesystem::path dir = std::filesystem::path(work_dir).parent_path() / "compiled";
+    // Named by the arm and a hash of the program, in DIR/compiled/ and located relative to DIR:
+    // the same program has the same name in every worker, run and shard, so a failing
+    // statement's location (trials.csv) depends on neither --jobs, --out nor --shard.
+    const std::filesystem::path dir = std::filesystem::path(run_dir) / mc::kCompiledDir;
     const CompletePlan plan =
         CompleteThePlan(scenario, scenario.file, "the plan of " + scenario.file);
     const feedback::CompileResult c =
         feedback::Compile(plan.scenario, library, feedback::ErrorPolicy{}, scenario.file);
-    const std::string base =
-        (dir / fmt::format("{}_{:016x}", arm.name.empty() ? "compiled" : arm.name,
-                           std::hash<std::string>{}(c.program)))
-            .string();
+    const std::string name = fmt::format("{}_{:016x}", arm.name.empty() ? "compiled" : arm.name,
+                                         std::hash<std::string>{}(c.program));
+    const std::string base = (dir / name).string();
     std::filesystem::create_directories(dir);
     WriteFileAtomically(base + ".plan.sexp", plan.text);
     WriteFileAtomically(base + ".llama", c.program);
     WriteFileAtomically(base + ".predictions.json", c.predictions.dump(2) + "\n");
-    return mc::TrialProgram{base + ".llama", base + ".predictions.json"};
+    return mc::TrialProgram{base + ".llama", base + ".predictions.json",
+                            (std::filesystem::path(mc::kCompiledDir) / (name + ".llama")).string()};
   }
   std::string Describe() const override {
     return "the arms' program files, else the plan compiled by lama compile";

@@ -52,20 +52,20 @@ std::string StorePath(const std::string& dir) { return (fs::path(dir) / "trials.
 // Each arm's program, asked for once (plan once) or per trial (re-plan, when geometry varies).
 class ArmPrograms {
  public:
-  ArmPrograms(const Study& study, ProgramSource& source, std::string work_dir)
-      : study_(study), source_(source), work_dir_(std::move(work_dir)) {}
+  ArmPrograms(const Study& study, ProgramSource& source, std::string run_dir)
+      : study_(study), source_(source), run_dir_(std::move(run_dir)) {}
   TrialProgram For(int arm, const Scenario& world) {
     const Arm& a = study_.arms[static_cast<std::size_t>(arm)];
-    if (study_.varies_geometry()) return source_.Program(a, world, work_dir_);
+    if (study_.varies_geometry()) return source_.Program(a, world, run_dir_);
     auto it = once_.find(arm);
-    if (it == once_.end()) it = once_.emplace(arm, source_.Program(a, world, work_dir_)).first;
+    if (it == once_.end()) it = once_.emplace(arm, source_.Program(a, world, run_dir_)).first;
     return it->second;
   }
 
  private:
   const Study& study_;
   ProgramSource& source_;
-  std::string work_dir_;
+  std::string run_dir_;
   std::map<int, TrialProgram> once_;
 };
 
@@ -94,7 +94,11 @@ TrialRecord RunTrialIn(const Study& study, const TrialSpec& spec, const TrialWor
     r.goal_met = o.goal_met;
     if (o.program.status != llama::RunResult::Status::kFinished) {
       r.failing_statement = SourceLine(program.program_path, o.program.where.line);
-      r.location = o.program.where.ToString();
+      SourceLocation where = o.program.where;
+      if (!program.location_name.empty() && where.file == program.program_path) {
+        where.file = program.location_name;
+      }
+      r.location = where.ToString();
       r.message = o.program.message;
     } else if (!r.success) {
       r.failing_statement = "(goal)";
@@ -127,8 +131,8 @@ TrialRecord RunTrialIn(const Study& study, const TrialSpec& spec, const TrialWor
 
 // Runs `mine` and records each; the body of a worker process (or of the parent with one job).
 void Work(const Study& study, ProgramSource& source, const std::vector<std::int64_t>& mine,
-          TrialStore& store, const std::string& work_dir, const std::function<void()>& after) {
-  ArmPrograms programs(study, source, work_dir);
+          TrialStore& store, const std::string& run_dir, const std::function<void()>& after) {
+  ArmPrograms programs(study, source, run_dir);
   for (std::int64_t index : mine) {
     const TrialSpec spec = MakeTrial(study, index);
     const TrialWorld world = MakeTrialWorld(study.scenario, spec.values);
@@ -139,11 +143,11 @@ void Work(const Study& study, ProgramSource& source, const std::vector<std::int6
 
 // Exit codes of a worker, as lama's.
 int WorkerMain(const Study& study, ProgramSource& source, const std::vector<std::int64_t>& mine,
-               const RunOptions& options, const std::string& work_dir) {
+               const RunOptions& options) {
   try {
     TrialStore store =
         TrialStore::Open(StorePath(options.out_dir), Fingerprint(study), options.shard.ToString());
-    Work(study, source, mine, store, work_dir, nullptr);
+    Work(study, source, mine, store, options.out_dir, nullptr);
     return 0;
   } catch (const InputError& e) {
     std::cerr << e.what() << "\n";
@@ -172,11 +176,11 @@ std::string Bar(std::int64_t done, std::int64_t total, double elapsed_s) {
 
 // Checks what every trial will need once, before any worker starts: each arm's program (read and
 // checked against the robot) and its predictions.
-void Preflight(const Study& study, ProgramSource& source, const std::string& work_dir) {
+void Preflight(const Study& study, ProgramSource& source, const std::string& run_dir) {
   if (study.arms.empty()) throw InputError(SourceLocation{study.file}, "the study has no arm");
   llama::ParameterTable params = llama::ParameterTable::FromRobot(study.scenario->robot);
   for (const Arm& arm : study.arms) {
-    const TrialProgram p = source.Program(arm, *study.scenario, work_dir);
+    const TrialProgram p = source.Program(arm, *study.scenario, run_dir);
     llama::CheckResult checked =
         llama::ReadAndCheckFile(p.program_path, study.scenario->robot, params);
     if (!checked.ok()) {
@@ -189,14 +193,14 @@ void Preflight(const Study& study, ProgramSource& source, const std::string& wor
 }  // namespace
 
 TrialProgram GivenPrograms::Program(const Arm& arm, const Scenario& scenario,
-                                    const std::string& /*work_dir*/) {
+                                    const std::string& /*run_dir*/) {
   if (arm.program_path.empty()) {
     throw InfeasibleError(fmt::format(
         "{}: arm '{}' has no program: compiling the scenario's plan needs the feedback planner "
         "(lama compile, issue #7); give --program FILE or the arm's program:",
         scenario.file, arm.name));
   }
-  return TrialProgram{arm.program_path, arm.predictions_path};
+  return TrialProgram{arm.program_path, arm.predictions_path, ""};
 }
 
 TrialRecord RunTrial(const Study& study, const TrialSpec& spec, const TrialProgram& program) {
@@ -236,8 +240,7 @@ Shard ParseShard(const std::string& text) {
 RunReport RunStudy(const Study& study, ProgramSource& source, const RunOptions& options) {
   const auto t0 = Clock::now();
   fs::create_directories(options.out_dir);
-  const std::string work_dir = (fs::path(options.out_dir) / "work").string();
-  Preflight(study, source, work_dir);
+  Preflight(study, source, options.out_dir);
   const std::string fingerprint = Fingerprint(study);
   const std::string shard = options.shard.ToString();
 
@@ -277,7 +280,7 @@ RunReport RunStudy(const Study& study, ProgramSource& source, const RunOptions& 
   if (!pending.empty() && report.jobs == 1) {
     TrialStore store = TrialStore::Open(StorePath(options.out_dir), fingerprint, shard);
     std::int64_t done = 0;
-    Work(study, source, pending, store, work_dir, [&] { update(++done); });
+    Work(study, source, pending, store, options.out_dir, [&] { update(++done); });
   } else if (!pending.empty()) {
     std::cout.flush();
     std::cerr.flush();
@@ -300,8 +303,7 @@ RunReport RunStudy(const Study& study, ProgramSource& source, const RunOptions& 
         // orphan for the same trials.
         prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (getppid() != parent) _exit(1);
-        const int rc = WorkerMain(study, source, mine, options,
-                                  (fs::path(work_dir) / fmt::format("worker_{}", w)).string());
+        const int rc = WorkerMain(study, source, mine, options);
         std::cerr.flush();
         _exit(rc);
       }
@@ -411,6 +413,18 @@ nlohmann::json MergeRuns(const std::vector<std::string>& dirs, const std::string
   }
   for (const std::string& f : {target + "-wal", target + "-shm"}) fs::remove(f);
   fs::rename(temp, target);
+  // The programs the shards compiled, which their locations name (relative to the directory).
+  for (const std::string& d : dirs) {
+    const fs::path from = fs::path(d) / kCompiledDir;
+    if (!fs::is_directory(from)) continue;
+    fs::create_directories(fs::path(out_dir) / kCompiledDir);
+    for (const fs::directory_entry& e : fs::directory_iterator(from)) {
+      if (!e.is_regular_file()) continue;
+      const fs::path to = fs::path(out_dir) / kCompiledDir / e.path().filename();
+      if (fs::weakly_canonical(to) == fs::weakly_canonical(e.path())) continue;
+      fs::copy_file(e.path(), to, fs::copy_options::overwrite_existing);
+    }
+  }
   const TrialStore merged = TrialStore::OpenExisting(target);
   nlohmann::json summary = ExportResults(merged, total, out_dir);
   summary["merged"] = static_cast<std::int64_t>(dirs.size());

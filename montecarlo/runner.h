@@ -29,15 +29,24 @@ namespace lama::montecarlo {
 struct TrialProgram {
   std::string program_path;
   std::string predictions_path;  // empty: none
+  // How the program's file is named in the trials' locations (trials.csv, summary.json): a
+  // program the source wrote in the run's directory by its path relative to it, so that the
+  // locations are the same whatever --jobs, --out or the shards. Empty: program_path.
+  std::string location_name;
 };
+
+// Where a ProgramSource writes the programs it makes, relative to the run's directory (DIR):
+// `lama merge` copies it from every shard, so the locations resolve in the merged directory too.
+inline constexpr const char* kCompiledDir = "compiled";
 
 class ProgramSource {
  public:
   virtual ~ProgramSource() = default;
-  // The program of `arm` for the world `scenario`. `work_dir` is a private directory of the
-  // calling worker for files the source writes. Throws InputError / InfeasibleError.
+  // The program of `arm` for the world `scenario`. Files the source writes go to
+  // `run_dir`/kCompiledDir, named by their contents: workers asking for the same program at once
+  // write the same bytes (each whole, by rename). Throws InputError / InfeasibleError.
   virtual TrialProgram Program(const Arm& arm, const Scenario& scenario,
-                               const std::string& work_dir) = 0;
+                               const std::string& run_dir) = 0;
   // For summaries: "given programs", "lama compile", ...
   virtual std::string Describe() const = 0;
 };
@@ -46,7 +55,7 @@ class ProgramSource {
 class GivenPrograms : public ProgramSource {
  public:
   TrialProgram Program(const Arm& arm, const Scenario& scenario,
-                       const std::string& work_dir) override;
+                       const std::string& run_dir) override;
   std::string Describe() const override { return "the arms' program files"; }
 };
 
@@ -83,8 +92,8 @@ struct RunReport {
 RunReport RunStudy(const Study& study, ProgramSource& programs, const RunOptions& options);
 
 // lama merge: the shards' stores (DIR/trials.db of each) combined into OUT/trials.db and exported
-// as a single run would be. InputError when the stores are of different runs, overlap in shard,
-// or leave trials out.
+// as a single run would be; their compiled programs (DIR/compiled/) are copied to OUT/compiled/.
+// InputError when the stores are of different runs, overlap in shard, or leave trials out.
 nlohmann::json MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace lama::montecarlo

@@ -256,6 +256,40 @@ TEST(MonteCarloCli, WithoutAProgramThePlanIsCompiledOnce) {
   EXPECT_EQ(programs, 1);
 }
 
+// A compiled arm's failures are located in its program relative to the run's directory
+// (compiled/NAME.llama:LINE:COL), so trials.csv is the same whatever --jobs, --out or the shards,
+// and the merged directory holds the program its locations name. The rod is placed 0.01-0.04 in
+// off across the pin, beyond what the program allows for, so every trial fails at a check.
+TEST(MonteCarloCli, CompiledProgramsAreLocatedRelativeToTheRunDirectory) {
+  auto run = [](const std::string& out, int jobs, const std::string& shard) {
+    std::vector<std::string> args = {
+        "montecarlo", kScenario, "--trials", "4",
+        "--seed",     "2",       "--jobs",   std::to_string(jobs),
+        "--out",      out,       "--vary",   "offset.PISTON-ROD.y=uniform(0.01, 0.04)"};
+    if (!shard.empty()) args.insert(args.end(), {"--shard", shard});
+    return RunLama(args);
+  };
+  const std::string one = Out("located1"), two = Out("located2");
+  ASSERT_EQ(run(one, 1, "").exit_code, 0);
+  ASSERT_EQ(run(two, 2, "").exit_code, 0);
+  const std::string csv = Read(one + "/trials.csv");
+  EXPECT_EQ(csv, Read(two + "/trials.csv"));
+  const json s = json::parse(Read(one + "/summary.json"));
+  ASSERT_FALSE(s["failures"].empty()) << s.dump();
+  const std::string location = s["failures"][0]["location"].get<std::string>();
+  ASSERT_EQ(location.rfind("compiled/compiled_", 0), 0u) << location;
+  EXPECT_EQ(csv.find(one), std::string::npos) << csv;  // no run directory in the CSV
+  const std::string file = location.substr(0, location.find(':'));
+  EXPECT_TRUE(fs::is_regular_file(fs::path(one) / file)) << file;
+
+  const std::string a = Out("located_s0"), b = Out("located_s1"), merged = Out("located_m");
+  ASSERT_EQ(run(a, 1, "0/2").exit_code, 0);
+  ASSERT_EQ(run(b, 1, "1/2").exit_code, 0);
+  ASSERT_EQ(RunLama({"merge", a, b, "--out", merged}).exit_code, 0);
+  EXPECT_EQ(Read(merged + "/trials.csv"), csv);
+  EXPECT_TRUE(fs::is_regular_file(fs::path(merged) / file)) << file;
+}
+
 TEST(MonteCarloCli, BadInputIsExit2WithAMessage) {
   const std::string out = Out("bad");
   auto run = [&](std::vector<std::string> extra) {
