@@ -100,9 +100,34 @@ bool PredictedMotion::Standing(const std::string& a, const std::string& b) const
   });
 }
 
+namespace {
+
+// "prelude_lines": [first, last] (optional): the program lines of a motion's prelude.
+void ReadPrelude(const json& m, const std::string& path, const Reader& r, PredictedMotion* pm) {
+  if (!m.contains("prelude_lines")) return;
+  const json& lines = r.Array(m, path, "prelude_lines");
+  if (lines.size() != 2 || !lines[0].is_number_integer() || !lines[1].is_number_integer() ||
+      lines[0].get<int>() < 1 || lines[1].get<int>() < lines[0].get<int>() ||
+      lines[1].get<int>() >= pm->source.line) {
+    r.Fail(path + ".prelude_lines",
+           "expected [first, last]: program lines before the motion's, first <= last");
+  }
+  pm->prelude_first = lines[0].get<int>();
+  pm->prelude_last = lines[1].get<int>();
+}
+
+}  // namespace
+
 const PredictedMotion* Predictions::Find(int line, int col) const {
   for (const PredictedMotion& m : motions) {
     if (m.source.line == line && (m.source.col == col || m.source.col == 0)) return &m;
+  }
+  return nullptr;
+}
+
+const PredictedMotion* Predictions::PreludeOf(int line) const {
+  for (const PredictedMotion& m : motions) {
+    if (m.prelude_first > 0 && m.prelude_first <= line && line <= m.prelude_last) return &m;
   }
   return nullptr;
 }
@@ -146,6 +171,7 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
       if (m.contains("label")) pm.step = r.String(m, path, "label");
       pm.must_contact = r.Bool(m, path, "must_contact", true);
       pm.standing = ReadStanding(m, path, r);
+      ReadPrelude(m, path, r, &pm);
       if (m.contains("expected_termination")) {
         // One termination, or alternatives separated by '|' ("POSITION|TIME").
         const std::string t = r.String(m, path, "expected_termination");
@@ -216,6 +242,7 @@ Predictions PredictionsFromJsonText(const std::string& text, const std::string& 
     pm.source.col = static_cast<int>(r.Number(m, path, "col"));
     if (m.contains("step")) pm.step = r.String(m, path, "step");
     pm.standing = ReadStanding(m, path, r);
+    ReadPrelude(m, path, r, &pm);
     const json& expected = r.Array(m, path, "expected");
     for (const json& e : expected) {
       const std::optional<Termination> t =
@@ -281,6 +308,7 @@ std::string PredictionsToJsonText(const Predictions& predictions) {
       for (const auto& [a, b] : m.standing) standing.push_back(json::array({a, b}));
       motion["standing"] = standing;
     }
+    if (m.prelude_first > 0) motion["prelude_lines"] = {m.prelude_first, m.prelude_last};
     motions.push_back(motion);
   }
   return json{{"program", predictions.program}, {"motions", motions}}.dump(2) + "\n";

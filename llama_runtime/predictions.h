@@ -49,6 +49,11 @@ struct PredictedMotion {
   // part it clamps: any contact between them, anywhere, is expected (a pin rattling in its hole),
   // neither matched against a range nor unexpected.
   std::vector<std::pair<std::string, std::string>> standing;
+  // The program lines of the motion's prelude (the back-off and the readings a step makes before
+  // its motion, `lama compile`'s "prelude_lines"), 0 0 when none: motions there are not predicted
+  // themselves, but the standing pairs hold through them.
+  int prelude_first = 0;
+  int prelude_last = 0;
   // Whether the objects of features `a` and `b` ("PISTON/BODY/SIDE", "HAND/FINGER+/BACK") are a
   // standing pair, in either order.
   bool Standing(const std::string& a, const std::string& b) const;
@@ -61,6 +66,8 @@ struct Predictions {
   // The prediction for the motion at `line`:`col` (a prediction with col 0 matches any column),
   // or nullptr.
   const PredictedMotion* Find(int line, int col) const;
+  // The motion whose prelude holds `line`, or nullptr.
+  const PredictedMotion* PreludeOf(int line) const;
 };
 
 // Reads predictions.json - the format of docs/run.md, or that of `lama compile --predictions`

@@ -66,6 +66,10 @@ ValidationReport Validate(const Predictions& predictions,
     mv.observed = rec.result.termination;
     const PredictedMotion* pm = predictions.Find(rec.source.line, rec.source.col);
     mv.predicted = pm != nullptr;
+    // A motion of a predicted motion's prelude (backing off before it) is not predicted, but what
+    // stands in contact through that motion stands through its prelude too.
+    const PredictedMotion* prelude_of =
+        pm == nullptr ? predictions.PreludeOf(rec.source.line) : nullptr;
     std::vector<bool> used;
     if (pm != nullptr) {
       mv.expected = pm->expected;
@@ -96,7 +100,8 @@ ValidationReport Validate(const Predictions& predictions,
       }
       if (v.prediction >= 0) {
         mv.matched.push_back(v);
-      } else if (pm != nullptr && pm->Standing(o.a, o.b)) {
+      } else if (const PredictedMotion* stands = pm != nullptr ? pm : prelude_of;
+                 stands != nullptr && stands->Standing(o.a, o.b)) {
         mv.standing.push_back(v);
       } else {
         mv.unexpected.push_back(v);

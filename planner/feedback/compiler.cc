@@ -76,7 +76,8 @@ nlohmann::json ContactJson(const PredictedContact& c) {
 }
 
 // The objects that stand in contact (docs/predictions.md, "standing") in `state`: every two parts
-// joined by the fits made so far, the hand and the part it holds, the vise and the part it clamps;
+// joined by the fits made so far, the hand and the part it holds, the vise and the part it clamps,
+// the table and every part resting on it that the hand does not carry;
 // with the pairs of `also` (the motion that changes the state - the fingers or the jaws closing or
 // opening - has both the state's before and after it). Sorted, each pair once.
 nlohmann::json StandingPairs(const PlanState& state,
@@ -92,6 +93,7 @@ nlohmann::json StandingPairs(const PlanState& state,
   }
   if (state.held.part >= 0) add("HAND", scene.part(state.held.part).name);
   if (state.clamped >= 0) add("VISE", scene.part(state.clamped).name);
+  for (const int p : PartsOnTable(state, false)) add("TABLE", scene.part(p).name);
   nlohmann::json out = nlohmann::json::array();
   for (const auto& [a, b] : pairs) out.push_back(nlohmann::json::array({a, b}));
   return out;
@@ -293,6 +295,7 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
                                                       : pairs_before;
       if (is_switch) after_switch = true;
       int motion_line = 0;
+      const int first_line = line + 1;
       const std::string code = GenerateMotion(m, &line, &motion_line);
       text += code;
       for (const std::string& why : m.explain) result.explain.push_back(m.label + ": " + why);
@@ -330,6 +333,8 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
         for (const auto& [a, b] : all) pairs.push_back(nlohmann::json::array({a, b}));
       }
       if (!pairs.empty()) mj["standing"] = pairs;
+      // The back-off and the readings before the motion (comments included).
+      if (!m.before.empty()) mj["prelude_lines"] = {first_line, motion_line - 1};
       motions.push_back(mj);
     }
     return motions;

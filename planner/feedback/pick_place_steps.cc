@@ -290,6 +290,23 @@ RigidTransform PlanState::PartPose(int part) const {
   return poses.X_WP.at(static_cast<std::size_t>(part));
 }
 
+std::vector<int> PartsOnTable(const PlanState& state, bool held_too) {
+  constexpr double kOnTable = 1e-3;  // in: nominal poses put a part on the table exactly
+  std::vector<int> load;
+  if (state.held.part >= 0) load.push_back(state.held.part);
+  for (const auto& [q, X_HQ] : state.held.carried) load.push_back(q);
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(state.scene);
+  std::vector<int> out;
+  for (std::size_t p = 0; p < state.scene.parts.size(); ++p) {
+    const int part = static_cast<int>(p);
+    if (!poses.placed[p]) continue;
+    if (!held_too && std::find(load.begin(), load.end(), part) != load.end()) continue;
+    if (std::abs(ZExtent(state.scene.parts[p], poses.X_WP[p]).first) < kOnTable)
+      out.push_back(part);
+  }
+  return out;
+}
+
 PlanState InitialPlanState(const Scenario& scenario) {
   PlanState s;
   s.scene = scenario.scene;
@@ -380,6 +397,15 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
      fmt::format("rise to {} in: above the highest thing in the world ({:.4g}) by {:.4g} with the "
                  "load's {:.4g} below the finger tips (IV.7.2's rise-above)",
                  Num(z_travel), top, clearance, below));
+  // A load just grasped from the table still rests on it as the rise begins (docs/predictions.md,
+  // "standing").
+  if (!out.empty() && out.back().label == label + "/RISE") {
+    for (const int q : PartsOnTable(*state, true)) {
+      if (std::find(exclude.begin(), exclude.end(), q) == exclude.end() || q == ignore_part)
+        continue;  // not in the load
+      out.back().standing_also.push_back(StandingPair("TABLE", state->scene.part(q).name));
+    }
+  }
   go(Axis::kRZ, a1, "TURN",
      fmt::format("turn to {:.4g} deg, the goal's orientation, above everything",
                  ToDegrees(a1) + 0.0));

@@ -57,6 +57,11 @@ struct PlanState {
   RigidTransform PartPose(int part) const;
 };
 
+// The parts resting on the table's top (T's xy plane) at the state's nominal poses: their lowest
+// point within 1e-3 in of it. `held_too`: also the held part and what it carries (a part just
+// grasped from the table, or lowered onto it).
+std::vector<int> PartsOnTable(const PlanState& state, bool held_too);
+
 // The state at the start of the plan: the part the scene places in HAND is held (with its
 // placement as the grasp), the part it places in the VISE is clamped when the jaws are closed on
 // it.

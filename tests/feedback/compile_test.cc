@@ -388,10 +388,11 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   using Pair = std::pair<std::string, std::string>;
   std::vector<std::pair<std::string, std::set<Pair>>> steps;  // (strategy, the pairs)
   for (const nlohmann::json& op : r.predictions.at("operations")) {
-    std::set<Pair> pairs;
+    std::set<Pair> pairs;  // the parts on the table left out: checked below
     for (const nlohmann::json& m : op.at("motions")) {
       if (!m.contains("standing")) continue;
-      for (const nlohmann::json& p : m.at("standing")) pairs.emplace(p[0], p[1]);
+      for (const nlohmann::json& p : m.at("standing"))
+        if (p[1] != "TABLE") pairs.emplace(p[0], p[1]);
     }
     steps.emplace_back(op.at("strategy").get<std::string>(), pairs);
   }
@@ -438,7 +439,21 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   EXPECT_EQ(motion("PLACE-IN-VISE", 0, "DESCEND").count(vise_pin), 0u);
   EXPECT_EQ(motion("PLACE-IN-VISE", 0, "CLAMP").count(vise_pin), 1u);
   EXPECT_EQ(motion("UNGRASP", 0, "OPEN").count(hand_pin), 1u);
-  EXPECT_EQ(motion("UNGRASP", 0, "RISE"), std::set<Pair>{vise_pin});
+  const Pair table_pin{"PISTON-PIN", "TABLE"}, table_piston{"PISTON", "TABLE"},
+      table_rod{"PISTON-ROD", "TABLE"};
+  EXPECT_EQ(motion("UNGRASP", 0, "RISE"), (std::set<Pair>{vise_pin, table_piston, table_rod}));
+  // Parts rest on the table until the hand takes them: the pin through its CLOSE and the rise
+  // that lifts it off, not once it is carried; the piston again once it is put down.
+  EXPECT_EQ(motion("GRASP", 0, "DESCEND").count(table_pin), 1u);
+  EXPECT_EQ(motion("GRASP", 0, "CLOSE").count(table_pin), 1u);
+  EXPECT_EQ(motion("PLACE-IN-VISE", 0, "RISE").count(table_pin), 1u);
+  EXPECT_EQ(motion("PLACE-IN-VISE", 0, "TRAVEL-X").count(table_pin), 0u);
+  EXPECT_EQ(motion("PLACE-IN-VISE", 0, "TRAVEL-X").count(table_piston), 1u);
+  EXPECT_EQ(motion("APPROACH", 0, "RISE").count(table_piston), 1u);  // grasped from the table
+  EXPECT_EQ(motion("APPROACH", 0, "TRAVEL-X").count(table_piston), 0u);
+  EXPECT_EQ(motion("APPROACH", 0, "TRAVEL-X").count(table_rod), 1u);
+  EXPECT_EQ(motion("UNGRASP", 3, "OPEN").count(table_piston), 1u);
+  EXPECT_EQ(motion("UNGRASP", 3, "LOWER").count(table_piston), 0u);  // its desired contact
   // The vise was opened to take the piston out; it stands on the pin again only where the push
   // presses the pin's end on the jaws' face (below).
   EXPECT_EQ(motion("PUSH-INTO", 0, "DESCEND").count(vise_pin), 0u);

@@ -37,6 +37,20 @@ Predictions Landing() {
                                  "p.json");
 }
 
+// A predictions file whose one motion (at line 9) has the field `bad` ("NAME": VALUE) is refused
+// with an error naming `where`.
+void ExpectBadField(const std::string& bad, const std::string& where) {
+  try {
+    PredictionsFromJsonText(R"({"program": "p", "motions": [{"line": 9, "col": 1,
+        "expected": [], "contacts": [], )" +
+                                bad + "}]}",
+                            "e.json");
+    ADD_FAILURE() << bad;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+  }
+}
+
 TEST(FeatureMatchTest, WildcardsCoverOneLevelEach) {
   EXPECT_TRUE(FeatureMatches("ROD/END/BOTTOM", "ROD/END/BOTTOM"));
   EXPECT_TRUE(FeatureMatches("ROD/END/*", "ROD/END/BOTTOM"));
@@ -174,6 +188,33 @@ TEST(ValidationTest, ContactsBetweenStandingPairsAreNeitherMatchedNorUnexpected)
   EXPECT_EQ(u.standing, 0);
 }
 
+// The motions of a prelude (MATE's back-off before an edge scan) are not predicted themselves,
+// but the pairs standing through their motion stand through them too; other contacts there are
+// unexpected, and a motion outside every prelude has no standing pairs.
+TEST(ValidationTest, APreludeTakesTheStandingPairsOfItsMotion) {
+  const Predictions p = PredictionsFromJsonText(R"({"program": "p.llama", "motions": [
+      {"line": 9, "col": 1, "expected": ["FORCE"], "standing": [["PIN", "PISTON"]],
+       "prelude_lines": [5, 8], "contacts": []}]})",
+                                                "p.json");
+  const ValidationReport r =
+      Validate(p,
+               {Record(1, 7, Termination::kPosition,
+                       {Seen("PISTON/BODY/SIDE", "PIN/PIN/TOP", 0.3),  // standing
+                        Seen("ROD/BAR/BACK", "PISTON/CAVITY/FRONT", 0.3)}),
+                Record(2, 4, Termination::kPosition, {Seen("PISTON/BODY/SIDE", "PIN/PIN/TOP", 0)})},
+               0.0);
+  ASSERT_EQ(r.motions.size(), 2u);
+  EXPECT_FALSE(r.motions[0].predicted);
+  EXPECT_EQ(r.motions[0].standing.size(), 1u);
+  ASSERT_EQ(r.motions[0].unexpected.size(), 1u);
+  EXPECT_EQ(r.motions[0].unexpected[0].a, "ROD/BAR/BACK");
+  EXPECT_EQ(r.motions[1].unexpected.size(), 1u);  // line 4: before the prelude
+  EXPECT_EQ(PredictionsFromJsonText(PredictionsToJsonText(p), "q.json").motions[0].prelude_last, 8);
+  for (const char* bad : {R"("prelude_lines": [5])", R"("prelude_lines": [6, 5])",
+                          R"("prelude_lines": [5, 9])", R"("prelude_lines": "5")"})
+    ExpectBadField(bad, "motions[0].prelude_lines");
+}
+
 TEST(PredictionsTest, StandingPairsRoundTripAndBadOnesAreLocated) {
   const Predictions p = PredictionsFromJsonText(R"({"program": "p.llama", "motions": [
       {"line": 2, "col": 1, "expected": [], "contacts": [],
@@ -186,17 +227,8 @@ TEST(PredictionsTest, StandingPairsRoundTripAndBadOnesAreLocated) {
   EXPECT_TRUE(q.motions[0].Standing("HAND/FINGER+/BACK", "PISTON/BODY/SIDE"));
   EXPECT_FALSE(q.motions[0].Standing("HAND/FINGER+/BACK", "PIN/PIN/SIDE"));
   for (const char* bad :
-       {R"("standing": [["HAND"]])", R"("standing": [["HAND", 3]])", R"("standing": "HAND")"}) {
-    try {
-      PredictionsFromJsonText(std::string(R"({"program": "p", "motions": [{"line": 1, "col": 1,
-          "expected": [], "contacts": [], )") +
-                                  bad + "}]}",
-                              "e.json");
-      FAIL() << bad;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find("motions[0].standing"), std::string::npos) << e.what();
-    }
-  }
+       {R"("standing": [["HAND"]])", R"("standing": [["HAND", 3]])", R"("standing": "HAND")"})
+    ExpectBadField(bad, "motions[0].standing");
 }
 
 TEST(PredictionsTest, RoundTripAndLocatedErrors) {
