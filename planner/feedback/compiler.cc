@@ -80,7 +80,7 @@ nlohmann::json ContactJson(const PredictedContact& c) {
 // the table and every part resting on it that the hand does not carry;
 // with the pairs of `also` (the motion that changes the state - the fingers or the jaws closing or
 // opening - has both the state's before and after it). Sorted, each pair once.
-nlohmann::json StandingPairs(const PlanState& state,
+nlohmann::json StandingPairs(const PlanState& state, const HandModel& hand,
                              const nlohmann::json& also = nlohmann::json::array()) {
   std::set<std::pair<std::string, std::string>> pairs;
   for (const nlohmann::json& p : also)
@@ -94,6 +94,7 @@ nlohmann::json StandingPairs(const PlanState& state,
   if (state.held.part >= 0) add("HAND", scene.part(state.held.part).name);
   if (state.clamped >= 0) add("VISE", scene.part(state.clamped).name);
   for (const int p : PartsOnTable(state, false)) add("TABLE", scene.part(p).name);
+  for (const int p : PartsSwingingOntoHand(state, hand)) add("HAND", scene.part(p).name);
   nlohmann::json out = nlohmann::json::array();
   for (const auto& [a, b] : pairs) out.push_back(nlohmann::json::array({a, b}));
   return out;
@@ -281,9 +282,10 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
   std::string switch_label;
   auto emit = [&](std::size_t i, const std::vector<PlannedMotion>& planned) {
     nlohmann::json motions = nlohmann::json::array();
-    const nlohmann::json pairs_before = StandingPairs(before);
-    const nlohmann::json pairs_after = StandingPairs(state);
-    const nlohmann::json pairs_both = StandingPairs(state, pairs_before);
+    const HandModel& hand = scenario.robot.hand;
+    const nlohmann::json pairs_before = StandingPairs(before, hand);
+    const nlohmann::json pairs_after = StandingPairs(state, hand);
+    const nlohmann::json pairs_both = StandingPairs(state, hand, pairs_before);
     const std::string suffix = "/" + switch_label;
     bool after_switch = false;
     for (const PlannedMotion& m : planned) {

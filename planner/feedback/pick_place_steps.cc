@@ -9,6 +9,7 @@
 #include "engine/common/error.h"
 #include "engine/common/units.h"
 #include "engine/constraints/goal.h"
+#include "engine/spatial/contacts.h"
 #include "engine/spatial/world.h"
 #include "planner/feedback/insert_setup.h"
 #include "planner/pickplace/path.h"
@@ -261,8 +262,13 @@ void PlanState::SetHand(const RigidTransform& X_WH, double opening) {
   scene.hand.angle = Yaw(X_WH.rotation());
   scene.hand.opening = opening;
   scene.hand.given = true;
-  for (const auto& [part, X_HP] : held.carried) {
+  // The held part and what it carries go with the hand: their placements follow it, so that the
+  // scene's poses are where they are now.
+  std::vector<std::pair<int, RigidTransform>> load = held.carried;
+  if (held.part >= 0) load.emplace_back(held.part, held.X_HP);
+  for (const auto& [part, X_HP] : load) {
     Placement* pl = MutablePlacement(&scene, part);
+    if (pl->frame == PlacementFrame::kHand) continue;  // already in the hand's frame
     pl->frame = PlacementFrame::kTable;
     pl->X_FP = X_WH * X_HP;
   }
@@ -274,8 +280,8 @@ std::vector<int> PlanState::Joined(int part) const {
   while (!frontier.empty()) {
     const int p = frontier.back();
     frontier.pop_back();
-    for (const auto& [a, b] : fits) {
-      for (const int q : {a == p ? b : -1, b == p ? a : -1}) {
+    for (const Fit& f : fits) {
+      for (const int q : {f.moving == p ? f.fixed : -1, f.fixed == p ? f.moving : -1}) {
         if (q < 0 || q == part || std::find(out.begin(), out.end(), q) != out.end()) continue;
         out.push_back(q);
         frontier.push_back(q);
@@ -303,6 +309,59 @@ std::vector<int> PartsOnTable(const PlanState& state, bool held_too) {
     if (!held_too && std::find(load.begin(), load.end(), part) != load.end()) continue;
     if (std::abs(ZExtent(state.scene.parts[p], poses.X_WP[p]).first) < kOnTable)
       out.push_back(part);
+  }
+  return out;
+}
+
+std::vector<int> PartsSwingingOntoHand(const PlanState& state, const HandModel& hand) {
+  constexpr double kSwingTolerance = 0.05;  // rad: the sweep's refinement
+  std::vector<int> out;
+  if (state.held.part < 0) return out;
+  std::vector<int> load = state.Joined(state.held.part);
+  load.push_back(state.held.part);
+  const auto in_load = [&](int q) { return std::find(load.begin(), load.end(), q) != load.end(); };
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(state.scene);
+  const auto object = [&](int q) {
+    return spatial::PartObject(state.scene.part(q), poses.X_WP[static_cast<std::size_t>(q)], q);
+  };
+  for (const Fit& f : state.fits) {
+    for (const auto& [part, on] : {std::pair{f.moving, f.fixed}, std::pair{f.fixed, f.moving}}) {
+      if (part == state.held.part || part == state.clamped || !in_load(part) ||
+          std::find(out.begin(), out.end(), part) != out.end())
+        continue;
+      // What it may meet: the hand and the rest of the load, but not the part it turns on.
+      std::vector<spatial::SpatialObject> objects = {
+          spatial::HandObject(hand, state.X_WH(), state.scene.hand.opening)};
+      for (const int q : load) {
+        if (q != part && q != on) objects.push_back(object(q));
+      }
+      const spatial::SpatialWorld world(std::move(objects));
+      const RigidTransform X_WF = poses.X_WP[static_cast<std::size_t>(f.fixed)];
+      const Eigen::Vector3d u_W = X_WF.rotation() * f.axis_F;
+      const RigidTransform X_WA(
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), u_W).toRotationMatrix(),
+          X_WF * f.point_F);
+      // Up to a quarter turn either way (down from upright, or up from hanging, to level).
+      for (const double angle : {kPi / 2, -kPi / 2}) {
+        const spatial::ContactHistory h =
+            spatial::RotationContacts(world, object(part), X_WA, angle, {}, kSwingTolerance);
+        // The first thing the swing meets. Contacts from the start on are not met by it: the
+        // faces it turns against (a rod's end on the bosses it sits between) or, the stage
+        // being conservative, solids whose holes the part is in.
+        double first = kPi, to_hand = kPi;
+        for (const spatial::PotentialContact& c : h.contacts) {
+          if (c.travel.IsEmpty() || c.travel.Hull().lo <= kSwingTolerance) continue;
+          first = std::min(first, c.travel.Hull().lo);
+          if (world.object(c.world.object).name == "HAND")
+            to_hand = std::min(to_hand, c.travel.Hull().lo);
+        }
+        const bool hand_first = to_hand < kPi && to_hand <= first + kSwingTolerance;
+        if (hand_first) {
+          out.push_back(part);
+          break;
+        }
+      }
+    }
   }
   return out;
 }
@@ -758,6 +817,9 @@ StepPlan PlanUngraspStep(PlanState* state, const Scenario& scenario, const Assem
                        "{:.4g} + the placement's uncertainty {:.4g} (height) and {:.4g}",
                        Num(rise), std::max(top, 0.0), robot.axis(Axis::kZ).accuracy,
                        state->held.uncertainty.z, state->held.uncertainty.position_radius));
+  // A part that swung onto the fingers still leans on them as they rise off it.
+  for (const int q : PartsSwingingOntoHand(*state, robot.hand))
+    up.standing_also.push_back(StandingPair("HAND", state->scene.part(q).name));
   out.motions.push_back(std::move(up));
   // Let go: the part stays where it is (in the vise, or where the operation left it).
   const RigidTransform X_WP = X0 * state->held.X_HP;
@@ -898,8 +960,11 @@ void AfterInsert(PlanState* state, const OperationPlan& op) {
   // Readings in LOCAL-REF are the moving center minus the face (insert_setup.h): mated, y = z =
   // 0; the hand turned back to its starting angle.
   const RigidTransform X_WH(s.X_WH.rotation(), s.X_WLocal * Eigen::Vector3d(x_end, 0, 0));
+  // The fit's axis is the fixed feature's: R's x through its face's center.
+  const RigidTransform X_FW = state->PartPose(s.fixed().part).inverse();
+  state->fits.push_back(Fit{s.moving().part, s.fixed().part, X_FW * s.X_WR.translation(),
+                            X_FW.rotation() * s.X_WR.rotation().col(0)});
   state->SetHand(X_WH, state->scene.hand.opening);
-  state->fits.emplace_back(s.moving().part, s.fixed().part);
 }
 
 StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,

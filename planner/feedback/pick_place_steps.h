@@ -41,12 +41,21 @@ struct HeldGrasp {
   std::vector<std::pair<int, RigidTransform>> carried;
 };
 
+// An INSERT made: the moving part's feature on the fixed one's, free to turn about the fit's axis
+// (a cylinder in a cylinder-hole), which is given in the fixed part's frame F.
+struct Fit {
+  int moving = -1;
+  int fixed = -1;
+  Eigen::Vector3d point_F = Eigen::Vector3d::Zero();  // a point of the axis
+  Eigen::Vector3d axis_F = Eigen::Vector3d::UnitX();  // its direction (unit)
+};
+
 struct PlanState {
   SceneModel scene;  // placements as the plan leaves them; scene.hand is where the hand is
   HeldGrasp held;    // held.part < 0: the hand is empty
   int clamped = -1;  // the part the vise's jaws clamp, or -1
-  // (moving, fixed) parts of each INSERT done: the two stay together (one on the other).
-  std::vector<std::pair<int, int>> fits;
+  // The INSERTs done: each fit's two parts stay together (one on the other).
+  std::vector<Fit> fits;
 
   RigidTransform X_WH() const;
   // The hand is now at X_WH: the parts it carries with the held one go with it.
@@ -61,6 +70,12 @@ struct PlanState {
 // point within 1e-3 in of it. `held_too`: also the held part and what it carries (a part just
 // grasped from the table, or lowered onto it).
 std::vector<int> PartsOnTable(const PlanState& state, bool held_too);
+
+// The parts of the hand's load (joined to the part it holds by the fits, neither held nor clamped)
+// that turn freely on a fit and whose swing about the fit's axis, either way round, meets the
+// hand before the rest of the load: hanging or toppling on their pin they may lean on the
+// fingers (the rod standing on the pin in the piston's cavity).
+std::vector<int> PartsSwingingOntoHand(const PlanState& state, const HandModel& hand);
 
 // The state at the start of the plan: the part the scene places in HAND is held (with its
 // placement as the grasp), the part it places in the VISE is clamped when the jaws are closed on

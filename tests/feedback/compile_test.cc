@@ -20,6 +20,7 @@
 #include "llama_runtime/checker.h"
 #include "planner/feedback/compiler.h"
 #include "planner/feedback/insert_setup.h"
+#include "planner/feedback/pick_place_steps.h"
 #include "tests/e2e/cli_runner.h"
 
 namespace lama::feedback {
@@ -383,6 +384,28 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, FeedbackGoldenTest,
 // has fitted together; and within a step the parts its motions press together: an INSERT's two
 // parts from its landing on, a PUSH-INTO's peg and the vise while the push presses its end on the
 // jaws.
+// The plan's state moves the held part with the hand: its pose in the scene is the hand's times
+// the grasp wherever the hand goes, as the parts it carries are (a stale pose would put it where
+// it was grasped).
+TEST(FeedbackPlanStateTest, TheHeldPartGoesWithTheHand) {
+  const Scenario s = LoadScenario(Src("scenarios/rod_on_pin.yaml"));
+  PlanState state = InitialPlanState(s);
+  const int piston = state.scene.FindPart("PISTON");
+  ASSERT_GE(piston, 0);
+  state.held.part = piston;
+  state.held.X_HP = state.X_WH().inverse() * state.PartPose(piston);
+  const std::vector<int> resting = PartsOnTable(state, true);
+  EXPECT_EQ(std::count(resting.begin(), resting.end(), piston), 1);
+  EXPECT_EQ(PartsOnTable(state, false).size() + 1, resting.size());  // held: left out
+  const RigidTransform X_WH(RotationZ(0.7), Eigen::Vector3d(0.5, -0.4, 2.0));
+  state.SetHand(X_WH, state.scene.hand.opening);
+  const RigidTransform X_WP = X_WH * state.held.X_HP;
+  EXPECT_LT((state.PartPose(piston).translation() - X_WP.translation()).norm(), 1e-12);
+  EXPECT_LT((state.PartPose(piston).rotation() - X_WP.rotation()).norm(), 1e-12);
+  const std::vector<int> on = PartsOnTable(state, true);  // lifted off it
+  EXPECT_EQ(std::count(on.begin(), on.end(), piston), 0);
+}
+
 TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
   using Pair = std::pair<std::string, std::string>;
@@ -454,6 +477,20 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   EXPECT_EQ(motion("APPROACH", 0, "TRAVEL-X").count(table_rod), 1u);
   EXPECT_EQ(motion("UNGRASP", 3, "OPEN").count(table_piston), 1u);
   EXPECT_EQ(motion("UNGRASP", 3, "LOWER").count(table_piston), 0u);  // its desired contact
+  // The rod stands on the pin inside the piston and may topple onto either finger (its swing
+  // about the pin meets FINGER+ or FINGER- 0.14 rad over, before anything else): from the CLOSE
+  // on the piston until the hand rises off it, not while the fingers come down to it.
+  const Pair hand_rod{"HAND", "PISTON-ROD"};
+  EXPECT_EQ(motion("GRASP", 3, "DESCEND").count(hand_rod), 0u);
+  for (const char* last : {"CLOSE"})
+    EXPECT_EQ(motion("GRASP", 3, last).count(hand_rod), 1u) << last;
+  for (const char* last : {"PUSH", "SQUARE"})
+    EXPECT_EQ(motion("PUSH-INTO", 0, last).count(hand_rod), 1u) << last;
+  for (const char* last : {"LOWER", "OPEN", "RISE"})
+    EXPECT_EQ(motion("UNGRASP", 3, last).count(hand_rod), 1u) << last;
+  // Before the rod is on the pin nothing swings onto the hand: the piston hangs on the clamped pin
+  // clear of the fingers that let it go.
+  EXPECT_EQ(motion("UNGRASP", 1, "RISE").count(hand_piston), 0u);
   // The vise was opened to take the piston out; it stands on the pin again only where the push
   // presses the pin's end on the jaws' face (below).
   EXPECT_EQ(motion("PUSH-INTO", 0, "DESCEND").count(vise_pin), 0u);

@@ -97,5 +97,30 @@ TEST(ContactsTest, RotationRangesContainEveryTouchingAngle) {
   EXPECT_GT(h.contacts[0].travel.Hull().lo, Degrees(75));
 }
 
+// The same for a negative turn, and about an axis that is not W's z: the sweep is the same
+// however the rotation frame is placed, only the direction of turning matters.
+TEST(ContactsTest, NegativeTurnsAndTiltedAxesFindTheSameContacts) {
+  const SpatialWorld world({BoxObject("POST", ObjectKind::kFixture, {0.2, 0.2, 1},
+                                      RigidTransform(Eigen::Vector3d(0.0, -0.8, 0)))});
+  const SpatialObject bar = BoxObject("BAR", ObjectKind::kVolume, {1.0, 0.1, 0.3},
+                                      RigidTransform(Eigen::Vector3d(0.5, 0, 0)));
+  const ContactHistory h = RotationContacts(world, bar, {}, -kPi);
+  ASSERT_EQ(h.contacts.size(), 1u);
+  EXPECT_GT(h.contacts[0].travel.Hull().lo, Degrees(75));
+  EXPECT_LT(h.contacts[0].travel.Hull().lo, Degrees(90));
+  EXPECT_TRUE(RotationContacts(world, bar, {}, kPi / 2).clear);
+  // Turning by +a about -z is turning by -a about +z.
+  const RigidTransform X_WA(RotationX(kPi), Eigen::Vector3d::Zero());
+  const ContactHistory flipped = RotationContacts(world, bar, X_WA, kPi);
+  ASSERT_EQ(flipped.contacts.size(), 1u);
+  EXPECT_NEAR(flipped.contacts[0].travel.Hull().lo, h.contacts[0].travel.Hull().lo, 2e-3);
+  // A whole world turned about x: the axis along W's y.
+  const RigidTransform X_tilt(RotationX(kPi / 2), Eigen::Vector3d(0.3, 0.2, 0.1));
+  const SpatialWorld tilted({world.object(0).Moved(X_tilt)});
+  const ContactHistory t = RotationContacts(tilted, bar.Moved(X_tilt), X_tilt, -kPi);
+  ASSERT_EQ(t.contacts.size(), 1u);
+  EXPECT_NEAR(t.contacts[0].travel.Hull().lo, h.contacts[0].travel.Hull().lo, 2e-3);
+}
+
 }  // namespace
 }  // namespace lama::spatial
