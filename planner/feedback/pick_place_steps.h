@@ -58,7 +58,7 @@ struct PlanState {
   std::vector<Fit> fits;
 
   RigidTransform X_WH() const;
-  // The hand is now at X_WH: the parts it carries with the held one go with it.
+  // The hand is now at X_WH: the held part and the parts it carries go with it.
   void SetHand(const RigidTransform& X_WH, double opening);
   // The parts joined to `part` by the fits made so far, directly or through others, not itself.
   std::vector<int> Joined(int part) const;
