@@ -319,6 +319,7 @@ json ResultJson(const RunRequest& req, const RunOutcome& o, const Predictions& p
          {"col", m.source.col},
          {"statement", m.statement},
          {"predicted", predicted},
+         {"prelude_of", m.prelude_of_line > 0 ? json(m.prelude_of_line) : json(nullptr)},
          {"observed", {{"termination", ToString(m.observed)}, {"contacts", observed_contacts}}},
          {"termination_ok", m.termination_ok},
          {"matched", VerdictsJson(m.matched)},
@@ -570,10 +571,13 @@ std::string ValidationTable(const RunOutcome& o) {
     }
     std::string statement =
         m.statement.size() > 60 ? m.statement.substr(0, 57) + "..." : m.statement;
+    const std::string tag = m.predicted ? ""
+                            : m.prelude_of_line > 0
+                                ? fmt::format("(prelude of {}) ", m.prelude_of_line)
+                                : "(unpredicted) ";
     out += fmt::format("{:>3}  {:<9} {:<16} {:>7} {:>8} {:>10} {:>7}  {}{}\n", m.index,
                        fmt::format("{}:{}", m.source.line, m.source.col), term, m.matched.size(),
-                       m.standing.size(), m.unexpected.size(), m.missed.size(),
-                       m.predicted ? "" : "(unpredicted) ", statement);
+                       m.standing.size(), m.unexpected.size(), m.missed.size(), tag, statement);
     for (const ContactVerdict& v : m.unexpected) {
       out += fmt::format("       unexpected: {} - {}\n", v.a, v.b);
     }

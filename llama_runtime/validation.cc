@@ -70,6 +70,7 @@ ValidationReport Validate(const Predictions& predictions,
     // stands in contact through that motion stands through its prelude too.
     const PredictedMotion* prelude_of =
         pm == nullptr ? predictions.PreludeOf(rec.source.line) : nullptr;
+    if (prelude_of != nullptr) mv.prelude_of_line = prelude_of->source.line;
     std::vector<bool> used;
     if (pm != nullptr) {
       mv.expected = pm->expected;

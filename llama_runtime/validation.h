@@ -30,6 +30,8 @@ struct MotionValidation {
   SourceLocation source;
   std::string statement;
   bool predicted = false;  // the planner predicted this motion
+  // Not predicted, but in the prelude of the predicted motion at this program line (0: none).
+  int prelude_of_line = 0;
   std::vector<Termination> expected;
   Termination observed = Termination::kPosition;
   bool termination_ok = true;  // observed among expected (true when nothing was expected)

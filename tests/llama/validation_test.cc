@@ -205,6 +205,8 @@ TEST(ValidationTest, APreludeTakesTheStandingPairsOfItsMotion) {
                0.0);
   ASSERT_EQ(r.motions.size(), 2u);
   EXPECT_FALSE(r.motions[0].predicted);
+  EXPECT_EQ(r.motions[0].prelude_of_line, 9);
+  EXPECT_EQ(r.motions[1].prelude_of_line, 0);
   EXPECT_EQ(r.motions[0].standing.size(), 1u);
   ASSERT_EQ(r.motions[0].unexpected.size(), 1u);
   EXPECT_EQ(r.motions[0].unexpected[0].a, "ROD/BAR/BACK");
