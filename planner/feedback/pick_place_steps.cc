@@ -1164,6 +1164,9 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
   const double back = seated - toward * (0.05 + u_end + u_depth);
   out.motions.push_back(Move(step, label + "/BACK-OFF", axis, pressed, back, policy,
                              fmt::format("back off to {}: clear of the face", Num(back))));
+  // It starts where the push left the peg's end and the held part's side on the face.
+  out.motions.back().standing_also.push_back(end_on_face);
+  out.motions.back().standing_also.push_back(StandingPair(hole.part_name, "VISE"));
   // The state: the peg in the hole, flush with its mouth; the hand backed off.
   const Eigen::Vector3d a_H = X_WH.rotation().transpose() * a;
   carried->second = RigidTransform(Eigen::Vector3d(-s * d * a_H)) * carried->second;

@@ -492,11 +492,17 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   // clear of the fingers that let it go.
   EXPECT_EQ(motion("UNGRASP", 1, "RISE").count(hand_piston), 0u);
   // The vise was opened to take the piston out; it stands on the pin again only where the push
-  // presses the pin's end on the jaws' face (below).
+  // presses the pin's end on the jaws' face, and the back-off starts from there with the
+  // piston's side on the face too; after it, neither.
+  const Pair vise_piston{"PISTON", "VISE"};
   EXPECT_EQ(motion("PUSH-INTO", 0, "DESCEND").count(vise_pin), 0u);
   EXPECT_EQ(motion("PUSH-INTO", 0, "PUSH").count(vise_pin), 1u);
   EXPECT_EQ(motion("PUSH-INTO", 0, "SQUARE").count(vise_pin), 1u);
-  EXPECT_EQ(motion("PUSH-INTO", 0, "BACK-OFF").count(vise_pin), 0u);
+  EXPECT_EQ(motion("PUSH-INTO", 0, "BACK-OFF").count(vise_pin), 1u);
+  EXPECT_EQ(motion("PUSH-INTO", 0, "BACK-OFF").count(vise_piston), 1u);
+  EXPECT_EQ(motion("UNGRASP", 3, "RISE").count(vise_pin) +
+                motion("UNGRASP", 3, "RISE").count(vise_piston),
+            0u);
   // An INSERT's two parts stand in contact from its landing on: the hole's rim rides on the
   // peg's face through MATE, and the push slides it along the peg. Before, a touch is an accident.
   for (const char* last : {"TRAVEL-X", "DESCEND", "ROTATE", "SHIFT", "LANDING"}) {
