@@ -75,16 +75,14 @@ nlohmann::json ContactJson(const PredictedContact& c) {
           {"samples", c.samples}};
 }
 
+using PairSet = std::set<std::pair<std::string, std::string>>;
+
 // The objects that stand in contact (docs/predictions.md, "standing") in `state`: every two parts
 // joined by the fits made so far, the hand and the part it holds, the vise and the part it clamps,
-// the table and every part resting on it that the hand does not carry;
-// with the pairs of `also` (the motion that changes the state - the fingers or the jaws closing or
-// opening - has both the state's before and after it). Sorted, each pair once.
-nlohmann::json StandingPairs(const PlanState& state, const HandModel& hand,
-                             const nlohmann::json& also = nlohmann::json::array()) {
-  std::set<std::pair<std::string, std::string>> pairs;
-  for (const nlohmann::json& p : also)
-    pairs.emplace(p[0].get<std::string>(), p[1].get<std::string>());
+// the table and every part resting on it that the hand does not carry, the hand and every part
+// of its load that may swing onto it. Each pair sorted.
+PairSet StandingPairs(const PlanState& state, const HandModel& hand) {
+  PairSet pairs;
   auto add = [&](const std::string& a, const std::string& b) { pairs.insert(StandingPair(a, b)); };
   const SceneModel& scene = state.scene;
   for (std::size_t p = 0; p < scene.parts.size(); ++p) {
@@ -95,9 +93,7 @@ nlohmann::json StandingPairs(const PlanState& state, const HandModel& hand,
   if (state.clamped >= 0) add("VISE", scene.part(state.clamped).name);
   for (const int p : PartsOnTable(state, false)) add("TABLE", scene.part(p).name);
   for (const int p : PartsSwingingOntoHand(state, hand)) add("HAND", scene.part(p).name);
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& [a, b] : pairs) out.push_back(nlohmann::json::array({a, b}));
-  return out;
+  return pairs;
 }
 
 }  // namespace
@@ -282,19 +278,17 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
   std::string switch_label;
   auto emit = [&](std::size_t i, const std::vector<PlannedMotion>& planned) {
     nlohmann::json motions = nlohmann::json::array();
-    const HandModel& hand = scenario.robot.hand;
-    const nlohmann::json pairs_before = StandingPairs(before, hand);
-    const nlohmann::json pairs_after = StandingPairs(state, hand);
-    const nlohmann::json pairs_both = StandingPairs(state, hand, pairs_before);
+    const PairSet pairs_before = StandingPairs(before, scenario.robot.hand);
+    const PairSet pairs_after = StandingPairs(state, scenario.robot.hand);
+    PairSet pairs_both = pairs_before;  // the motion that changes the state has both
+    pairs_both.insert(pairs_after.begin(), pairs_after.end());
     const std::string suffix = "/" + switch_label;
     bool after_switch = false;
     for (const PlannedMotion& m : planned) {
       const bool is_switch =
           !switch_label.empty() && m.label.size() >= suffix.size() &&
           m.label.compare(m.label.size() - suffix.size(), suffix.size(), suffix) == 0;
-      const nlohmann::json& standing = is_switch      ? pairs_both
-                                       : after_switch ? pairs_after
-                                                      : pairs_before;
+      const PairSet& standing = is_switch ? pairs_both : after_switch ? pairs_after : pairs_before;
       if (is_switch) after_switch = true;
       int motion_line = 0;
       const int first_line = line + 1;
@@ -325,16 +319,13 @@ CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
       nlohmann::json cs = nlohmann::json::array();
       for (const PredictedContact& c : m.contacts) cs.push_back(ContactJson(c));
       mj["contacts"] = cs;
-      nlohmann::json pairs = standing;
-      if (!m.standing_also.empty()) {
-        std::set<std::pair<std::string, std::string>> all(m.standing_also.begin(),
-                                                          m.standing_also.end());
-        for (const nlohmann::json& p : standing)
-          all.emplace(p[0].get<std::string>(), p[1].get<std::string>());
-        pairs = nlohmann::json::array();
+      PairSet all = standing;
+      all.insert(m.standing_also.begin(), m.standing_also.end());
+      if (!all.empty()) {
+        nlohmann::json pairs = nlohmann::json::array();
         for (const auto& [a, b] : all) pairs.push_back(nlohmann::json::array({a, b}));
+        mj["standing"] = pairs;
       }
-      if (!pairs.empty()) mj["standing"] = pairs;
       // The back-off and the readings before the motion (comments included).
       if (!m.before.empty()) mj["prelude_lines"] = {first_line, motion_line - 1};
       motions.push_back(mj);

@@ -342,9 +342,10 @@ std::vector<int> PartsSwingingOntoHand(const PlanState& state, const HandModel& 
           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), u_W).toRotationMatrix(),
           X_WF * f.point_F);
       // Up to a quarter turn either way (down from upright, or up from hanging, to level).
+      const spatial::SpatialObject swinging = object(part);
       for (const double angle : {kPi / 2, -kPi / 2}) {
         const spatial::ContactHistory h =
-            spatial::RotationContacts(world, object(part), X_WA, angle, {}, kSwingTolerance);
+            spatial::RotationContacts(world, swinging, X_WA, angle, {}, kSwingTolerance);
         // The first thing the swing meets. Contacts from the start on are not met by it: the
         // faces it turns against (a rod's end on the bosses it sits between) or, the stage
         // being conservative, solids whose holes the part is in.
@@ -459,10 +460,13 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
   // A load just grasped from the table still rests on it as the rise begins (docs/predictions.md,
   // "standing").
   if (!out.empty() && out.back().label == label + "/RISE") {
-    for (const int q : PartsOnTable(*state, true)) {
-      if (std::find(exclude.begin(), exclude.end(), q) == exclude.end() || q == ignore_part)
-        continue;  // not in the load
-      out.back().standing_also.push_back(StandingPair("TABLE", state->scene.part(q).name));
+    const std::vector<int> on_table = PartsOnTable(*state, true);
+    for (const int q : on_table) {
+      const bool in_load = q == state->held.part ||
+                           std::any_of(state->held.carried.begin(), state->held.carried.end(),
+                                       [q](const auto& c) { return c.first == q; });
+      if (in_load)
+        out.back().standing_also.push_back(StandingPair("TABLE", state->scene.part(q).name));
     }
   }
   go(Axis::kRZ, a1, "TURN",
