@@ -354,10 +354,20 @@ struct PhysicsWorld::Impl {
     rb->setAngularVelocity(btVector3(0, 0, 0));
   }
 
+  // The rest rule (WorldSettings::rest_distance_in): a free part that has stayed near one pose for
+  // sleep_after_s may sleep - but only with its whole island. Bullet makes islands of the bodies
+  // whose bounding boxes overlap (the broadphase's pairs), and wakes a sleeping body at the next
+  // step if anything in its island is awake. So a part that has rested keeps waiting, its window
+  // open, and the island is put to sleep when every dynamic body in it has rested. (Put to sleep
+  // one by one, a rod hanging on a pin inside a piston, and the piston, each rested every 0.25 s
+  // a few steps apart and were woken each time by the other: they never slept.)
   void PutRestingPartsToSleep() {
     const double reach = settings.rest_distance_in * kInch;
-    for (auto& owned : bodies) {
-      Body& b = *owned;
+    std::vector<int> group(bodies.size());
+    for (std::size_t i = 0; i < bodies.size(); ++i) group[i] = static_cast<int>(i);
+    std::vector<char> rested(bodies.size(), 0);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      Body& b = *bodies[i];
       btRigidBody* rb = b.rb.get();
       if (b.kind == BodyKind::kKinematic) {
         if (rb->getActivationState() != ISLAND_SLEEPING &&
@@ -365,8 +375,13 @@ struct PhysicsWorld::Impl {
           Sleep(rb);
         continue;
       }
-      if (b.part < 0 || b.kind != BodyKind::kDynamic || !b.may_sleep || b.grips > 0 ||
-          rb->getActivationState() == ISLAND_SLEEPING) {
+      if (b.kind != BodyKind::kDynamic) continue;
+      if (rb->getActivationState() == ISLAND_SLEEPING) {
+        b.rest_since = -1.0;
+        rested[i] = 1;
+        continue;
+      }
+      if (b.part < 0 || !b.may_sleep || b.grips > 0) {
         b.rest_since = -1.0;
         continue;
       }
@@ -378,9 +393,40 @@ struct PhysicsWorld::Impl {
         b.rest_anchor = X;
         b.rest_since = time;
       } else if (time - b.rest_since >= settings.sleep_after_s) {
-        Sleep(rb);
-        b.rest_since = -1.0;
+        rested[i] = 1;
       }
+    }
+    const auto find = [&group](int i) {
+      while (group[static_cast<std::size_t>(i)] != i) {
+        group[static_cast<std::size_t>(i)] =
+            group[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
+        i = group[static_cast<std::size_t>(i)];
+      }
+      return i;
+    };
+    btOverlappingPairCache* pairs = world.getPairCache();
+    const btBroadphasePair* pair = pairs->getOverlappingPairArrayPtr();
+    for (int i = 0; i < pairs->getNumOverlappingPairs(); ++i, ++pair) {
+      const auto* o0 = static_cast<const btCollisionObject*>(pair->m_pProxy0->m_clientObject);
+      const auto* o1 = static_cast<const btCollisionObject*>(pair->m_pProxy1->m_clientObject);
+      if (o0 == nullptr || o1 == nullptr || !o0->mergesSimulationIslands() ||
+          !o1->mergesSimulationIslands())
+        continue;
+      group[static_cast<std::size_t>(find(o0->getUserIndex()))] = find(o1->getUserIndex());
+    }
+    std::vector<char> group_rested(bodies.size(), 1);
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (bodies[i]->kind == BodyKind::kDynamic && !rested[i])
+        group_rested[static_cast<std::size_t>(find(static_cast<int>(i)))] = 0;
+    }
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      Body& b = *bodies[i];
+      if (b.kind != BodyKind::kDynamic || !rested[i] ||
+          b.rb->getActivationState() == ISLAND_SLEEPING ||
+          !group_rested[static_cast<std::size_t>(find(static_cast<int>(i)))])
+        continue;
+      Sleep(b.rb.get());
+      b.rest_since = -1.0;
     }
   }
 

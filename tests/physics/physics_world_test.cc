@@ -201,6 +201,39 @@ TEST(PhysicsWorldTest, APistonHangingOnAPinStaysPut) {
             1e-6);
 }
 
+// Parts that touch rest together: Bullet wakes a sleeping body whose island (the bodies whose
+// bounding boxes overlap) has an awake one, so the rest rule puts a whole island to sleep once
+// every part in it has rested. A block on the table and one dropped onto it settle at different
+// times; Bullet's own speed thresholds are off, so only the rest rule can put them to sleep.
+// (Put to sleep one by one, each was woken by the other, its rest window began again, and they
+// never slept.)
+TEST(PhysicsWorldTest, PartsThatTouchRestTogether) {
+  const auto run = [](double rest_distance_in, bool* lower_asleep, bool* upper_asleep) {
+    WorldSettings ws;
+    ws.sleep_speed_in_s = 0.0;
+    ws.sleep_turn_rad_s = 0.0;
+    ws.rest_distance_in = rest_distance_in;
+    PhysicsWorld w(Scene(), ws);
+    AddTable(&w);
+    const BodyId lower =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
+    const BodyId upper =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0.1, 0, 0.47)));
+    StepFor(&w, 1.0);
+    *lower_asleep = w.asleep(lower);
+    *upper_asleep = w.asleep(upper);
+    return w.Pose(upper).translation().z();
+  };
+  bool lower = false;
+  bool upper = false;
+  EXPECT_NEAR(run(WorldSettings{}.rest_distance_in, &lower, &upper), 0.45, 1e-4);
+  EXPECT_TRUE(lower);
+  EXPECT_TRUE(upper);
+  run(0.0, &lower, &upper);
+  EXPECT_FALSE(lower);
+  EXPECT_FALSE(upper);
+}
+
 // The pin pushed along the piston's pin-hole from the near boss across the cavity with `force_n`
 // for half a second: how far its leading end gets, along the hole from its center (the far boss's
 // cavity mouth is at -0.2345, its bore beyond). A free pin so pushed that enters the bore runs on
