@@ -1,6 +1,8 @@
 // Scenario files, file-kind detection, assembly-form validation and scene saving.
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -149,6 +151,50 @@ void ValidateForm(const sexpr::Node& form, const SceneModel& scene, bool constra
     return;
   }
   for (const sexpr::Node& item : form.items) ValidateForm(item, scene, constraint_context);
+}
+
+// A goal is checked on the true final poses (engine/constraints/goal.h), which evaluates FITS-IN,
+// PARTLY, AND, OR and NOT between objects of the scene: anything else is refused here, at load,
+// rather than when a run ends.
+void ValidateGoalForm(const sexpr::Node& form, const SceneModel& scene) {
+  const auto expect_fit = [&](const sexpr::Node& fit) {
+    if (!fit.IsList() || fit.bracket || fit.Head() != "FITS-IN" || fit.size() != 3) {
+      throw InputError(fit.loc, "expected (FITS-IN [PEG] [HOLE])");
+    }
+    for (std::size_t i = 1; i < 3; ++i) {
+      if (!fit[i].IsList() || !fit[i].bracket) {
+        throw InputError(fit[i].loc,
+                         "FITS-IN: expected an object reference [PART] or [PART "
+                         "COMPONENT] (a goal has no operation arguments to name)");
+      }
+      ResolveObjectRef(fit[i], scene);
+    }
+  };
+  const std::string_view head = form.IsList() && !form.bracket ? form.Head() : "";
+  if (head == "AND" || head == "OR" || (head == "NOT" && form.size() == 2)) {
+    for (std::size_t i = 1; i < form.size(); ++i) ValidateGoalForm(form[i], scene);
+    return;
+  }
+  if (head == "FITS-IN") {
+    expect_fit(form);
+    return;
+  }
+  if (head == "PARTLY" && form.size() >= 2 && form.size() <= 4) {
+    expect_fit(form[1]);
+    for (std::size_t i = 2; i < form.size(); ++i) {
+      if (!form[i].IsNumber() || !std::isfinite(form[i].number) || form[i].number < 0) {
+        throw InputError(form[i].loc, "PARTLY: expected a depth in inches, zero or more");
+      }
+    }
+    if (form.size() == 4 && form[3].number < form[2].number) {
+      throw InputError(form[3].loc, "PARTLY: the greatest depth is less than the least");
+    }
+    return;
+  }
+  throw InputError(form.loc,
+                   "a goal is checked on the final poses: expected FITS-IN, PARTLY, "
+                   "AND, OR or NOT, got " +
+                       form.ToString());
 }
 
 }  // namespace
@@ -325,6 +371,7 @@ Scenario LoadScenarioDocument(const Document& doc) {
                            "goal: expected a constraint such as (FITS-IN [PIN] [ROD HOLE])");
         }
         ValidateAssemblyForm(form, s.scene);
+        ValidateGoalForm(form, s.scene);
         s.goal.push_back(std::move(form));
       }
     }

@@ -496,14 +496,15 @@ void ParseWorkcell(const Document& doc, const YAML::Node& node, SceneBuilder* b)
       vise.opening = yaml::GetLength(doc, o, "vise opening");
       if (vise.opening < 0) doc.Fail(o, "vise opening must not be negative");
     }
-    auto box = [&](const YAML::Node& n, const char* what) {
-      yaml::CheckKeys(doc, n, what, {"size", "center", "note"});
-      return yaml::GetPositiveSize(doc, yaml::Required(doc, n, "size", what),
-                                   std::string(what) + " size");
-    };
-    vise.jaw_size = box(yaml::Required(doc, v, "jaw", "vise"), "vise jaw");
+    // The jaws are placed by the vise's angle and opening; only the pedestal has a center.
+    const YAML::Node jaw = yaml::Required(doc, v, "jaw", "vise");
+    yaml::CheckKeys(doc, jaw, "vise jaw", {"size", "note"});
+    vise.jaw_size =
+        yaml::GetPositiveSize(doc, yaml::Required(doc, jaw, "size", "vise jaw"), "vise jaw size");
     const YAML::Node ped = yaml::Required(doc, v, "pedestal", "vise");
-    vise.pedestal_size = box(ped, "vise pedestal");
+    yaml::CheckKeys(doc, ped, "vise pedestal", {"size", "center", "note"});
+    vise.pedestal_size = yaml::GetPositiveSize(
+        doc, yaml::Required(doc, ped, "size", "vise pedestal"), "vise pedestal size");
     vise.pedestal_center_T =
         yaml::GetLengthVector(doc, yaml::Required(doc, ped, "center", "vise pedestal"), "center");
     if (YAML::Node m = v["material"]) vise.material = yaml::GetMaterial(doc, m, "material");

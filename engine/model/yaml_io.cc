@@ -14,44 +14,76 @@
 namespace lama::yaml {
 namespace {
 
-// Counts the nodes a document would have with every alias expanded, without expanding anything:
-// each anchored node records its expanded size and an alias adds that size.
-class ExpansionCounter : public YAML::EventHandler {
+// Checks a document as it is parsed, before yaml-cpp builds its tree:
+// - counts the nodes it would have with every alias expanded, without expanding anything: each
+//   anchored node records its expanded size and an alias adds that size;
+// - refuses a mapping that has a key twice (yaml-cpp keeps the first and drops the second, so a
+//   value written twice would be read silently as the first one).
+class PreParseChecker : public YAML::EventHandler {
  public:
-  ExpansionCounter(std::size_t limit, const std::string& file) : limit_(limit), file_(file) {}
+  PreParseChecker(std::size_t limit, const std::string& file) : limit_(limit), file_(file) {}
 
   void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { Leaf(mark, anchor, 1); }
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Child(mark, nullptr);
+    Leaf(mark, anchor, 1);
+  }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    Child(mark, nullptr);
     auto it = sizes_.find(anchor);
     Leaf(mark, YAML::NullAnchor, it == sizes_.end() ? 1.0 : it->second);
   }
   void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
-                const std::string&) override {
+                const std::string& value) override {
+    Child(mark, &value);
     Leaf(mark, anchor, 1);
   }
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
-    Open(mark, anchor);
+    Child(mark, nullptr);
+    Open(mark, anchor, false);
   }
   void OnSequenceEnd() override { Close(); }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
-    Open(mark, anchor);
+    Child(mark, nullptr);
+    Open(mark, anchor, true);
   }
   void OnMapEnd() override { Close(); }
 
  private:
-  struct Open_ {
+  struct Collection {
     YAML::anchor_t anchor;
     double size;
+    bool map;
+    bool at_key = true;                      // maps: the next child is a key
+    std::map<std::string, YAML::Mark> keys;  // maps: the scalar keys seen, where
   };
+  static SourceLocation At(const std::string& file, const YAML::Mark& mark) {
+    return SourceLocation{file, mark.line + 1, mark.column + 1};
+  }
+  // A node begins inside the innermost collection: in a map, keys and values alternate.
+  void Child(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty() || !stack_.back().map) return;
+    Collection& c = stack_.back();
+    const bool key = c.at_key;
+    c.at_key = !c.at_key;
+    if (!key || scalar == nullptr) return;
+    const auto [it, fresh] = c.keys.emplace(*scalar, mark);
+    if (!fresh) {
+      throw InputError(At(file_, mark), "duplicate key '" + *scalar +
+                                            "' in this mapping (first at line " +
+                                            std::to_string(it->second.line + 1) + ", column " +
+                                            std::to_string(it->second.column + 1) +
+                                            "): a key may appear once; remove one of them");
+    }
+  }
   void Add(const YAML::Mark& mark, double n) {
     total_ += n;
     if (!stack_.empty()) stack_.back().size += n;
     if (total_ > static_cast<double>(limit_)) {
-      throw InputError(SourceLocation{file_, mark.line + 1, mark.column + 1},
+      throw InputError(At(file_, mark),
                        "YAML anchors and aliases expand this document beyond " +
                            std::to_string(limit_) +
                            " nodes; refusing it (an alias bomb, or a file too large to be a "
@@ -62,26 +94,23 @@ class ExpansionCounter : public YAML::EventHandler {
     Add(mark, n);
     if (anchor != YAML::NullAnchor) sizes_[anchor] = n;
   }
-  void Open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+  void Open(const YAML::Mark& mark, YAML::anchor_t anchor, bool map) {
     Add(mark, 1);
-    stack_.push_back({anchor, 1});
-    marks_.push_back(mark);
+    stack_.push_back({anchor, 1, map, true, {}});
   }
   void Close() {
     if (stack_.empty()) return;
-    Open_ done = stack_.back();
-    stack_.pop_back();
-    marks_.pop_back();
+    const Collection& done = stack_.back();
     if (done.anchor != YAML::NullAnchor) sizes_[done.anchor] = done.size;
     // The collection's own nodes were already added to the parent as they arrived; only the
     // size (for later aliases) is recorded here.
+    stack_.pop_back();
   }
 
   std::size_t limit_;
   const std::string& file_;
   double total_ = 0;
-  std::vector<Open_> stack_;
-  std::vector<YAML::Mark> marks_;
+  std::vector<Collection> stack_;
   std::map<YAML::anchor_t, double> sizes_;
 };
 
@@ -151,7 +180,7 @@ Document LoadText(const std::string& text, const std::string& name,
     {
       std::istringstream in(text);
       YAML::Parser parser(in);
-      ExpansionCounter counter(limits.max_expanded_nodes, doc.path);
+      PreParseChecker counter(limits.max_expanded_nodes, doc.path);
       int documents = 0;
       while (parser.HandleNextDocument(counter)) {
         if (++documents > 1) {

@@ -5,7 +5,8 @@
 // expected; a missing key is reported at its parent mapping. Files are read whole and checked
 // before yaml-cpp builds its tree: at most 16 MiB, and anchors/aliases may not expand the document
 // beyond 1e6 nodes (a "billion laughs" alias bomb is refused in time proportional to the file's
-// size). yaml-cpp itself bounds the nesting depth.
+// size), and a mapping may not hold a key twice (yaml-cpp would keep one value and drop the other
+// silently). yaml-cpp itself bounds the nesting depth.
 
 #include <yaml-cpp/yaml.h>
 

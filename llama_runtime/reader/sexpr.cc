@@ -22,8 +22,9 @@ std::string Upper(std::string_view s) {
 }
 
 // Parses a Lisp number: optional sign, digits with an optional '.', optional exponent. "90." and
-// ".5" are numbers; "+", "-", "1+", "+$" are symbols.
-bool ParseNumber(std::string_view s, double* out) {
+// ".5" are numbers; "+", "-", "1+", "+$" are symbols. A number beyond a double's range sets
+// `*out_of_range` and returns false.
+bool ParseNumber(std::string_view s, double* out, bool* out_of_range) {
   std::size_t i = 0;
   if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
   std::size_t digits = 0;
@@ -46,7 +47,11 @@ bool ParseNumber(std::string_view s, double* out) {
   if (copy[0] == '+') copy.erase(0, 1);
   char* end = nullptr;
   double value = std::strtod(copy.c_str(), &end);
-  if (end == nullptr || *end != '\0' || !std::isfinite(value)) return false;
+  if (end == nullptr || *end != '\0') return false;
+  if (!std::isfinite(value)) {
+    *out_of_range = true;
+    return false;
+  }
   *out = value;
   return true;
 }
@@ -177,11 +182,25 @@ class Reader {
     }
   }
 
+  // An unterminated string is reported where it opens; when an earlier string ran over lines,
+  // its closing quote is more likely the one missing (the quotes after it paired up wrongly).
+  [[noreturn]] void Unterminated(const SourceLocation& loc) const {
+    std::string message = "unterminated string: no closing '\"'";
+    if (multiline_string_.line > 0) {
+      message += "; the string opened at " + std::to_string(multiline_string_.line) + ":" +
+                 std::to_string(multiline_string_.col) + " runs over " +
+                 std::to_string(multiline_string_lines_ + 1) +
+                 " lines: is its closing quote missing?";
+    }
+    throw InputError(loc, message);
+  }
+
   Node ReadString(const SourceLocation& loc) {
     Advance();  // opening quote
+    const int first_line = line_;
     std::string value;
     for (;;) {
-      if (AtEnd()) throw InputError(loc, "unterminated string: no closing '\"'");
+      if (AtEnd()) Unterminated(loc);
       char c = Peek();
       if (c == '"') {
         Advance();
@@ -189,7 +208,7 @@ class Reader {
       }
       if (c == '\\') {
         Advance();
-        if (AtEnd()) throw InputError(loc, "unterminated string: no closing '\"'");
+        if (AtEnd()) Unterminated(loc);
         char e = Peek();
         switch (e) {
           case 'n':
@@ -214,6 +233,10 @@ class Reader {
       value.push_back(c);
       Advance();
     }
+    if (line_ > first_line && multiline_string_.line == 0) {
+      multiline_string_ = loc;
+      multiline_string_lines_ = line_ - first_line;
+    }
     Node node;
     node.kind = Kind::kString;
     node.text = std::move(value);
@@ -235,10 +258,14 @@ class Reader {
     node.loc = loc;
     node.spelling = std::string(token);
     double value = 0;
-    if (ParseNumber(token, &value)) {
+    bool out_of_range = false;
+    if (ParseNumber(token, &value, &out_of_range)) {
       node.kind = Kind::kNumber;
       node.number = value;
       node.text = node.spelling;
+    } else if (out_of_range) {
+      throw InputError(loc, "number " + std::string(token) +
+                                " is out of range (a double holds magnitudes up to 1.8e308)");
     } else {
       node.kind = Kind::kSymbol;
       node.text = Upper(token);
@@ -253,6 +280,8 @@ class Reader {
   int line_ = 0;
   int col_ = 0;
   std::size_t nodes_ = 0;
+  SourceLocation multiline_string_;  // the first string that ran over lines (line 0: none)
+  int multiline_string_lines_ = 0;
 };
 
 void AppendString(const Node& node, std::string* out) {

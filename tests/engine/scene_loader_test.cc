@@ -271,6 +271,24 @@ TEST(SceneLoaderTest, AliasBombIsRefusedQuickly) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
 }
 
+// yaml-cpp keeps the first of two values under one key and drops the second without a word: a
+// key written twice is refused at the second, naming the first, in block and flow mappings.
+TEST(SceneLoaderTest, AKeyWrittenTwiceIsRefused) {
+  const std::string h = kHeader;
+  ExpectError(h + "    components:\n      - name: X\n        type: cylinder\n        radius: 0.1\n"
+                  "        length: 1\n        radius: 0.2\n",
+              10, 9, "duplicate key 'radius' in this mapping (first at line 8, column 9)");
+  ExpectError(h + "    components: [{name: X, type: cuboid, size: [1, 1, 1], name: Y}]\n", 5, 59,
+              "duplicate key 'name'");
+  ExpectError("parts: []\nmaterials: {}\nparts: []\n", 3, 1, "duplicate key 'parts'");
+  // The same key in two different mappings is fine.
+  EXPECT_NO_THROW(
+      LoadSceneText("materials: {m: {density: 1}, n: {density: 2}}\nparts:\n"
+                    "  - name: A\n    material: m\n"
+                    "    components: [{name: X, type: cuboid, size: [1, 1, 1]}]\n",
+                    "inline.yaml"));
+}
+
 TEST(SceneLoaderTest, SaveThenLoadGivesTheSameModel) {
   const SceneModel a = LoadScene(Source("scenes/piston_start.yaml"));
   const std::string text = SaveSceneYaml(a);
@@ -357,6 +375,46 @@ TEST(ScenarioLoaderTest, PistonAssembly) {
   // Locations point into the scenario file.
   EXPECT_EQ(s.description[0].loc.file, Source("scenarios/piston_assembly.yaml"));
   EXPECT_GT(s.description[1].loc.line, s.description[0].loc.line);
+}
+
+// A goal is evaluated on the true final poses at the end of a run; what that cannot evaluate is
+// refused when the scenario is read, at the offending place.
+TEST(ScenarioLoaderTest, GoalsAreCheckedWhenRead) {
+  const std::filesystem::path dir = std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "goals";
+  std::filesystem::create_directories(dir);
+  const auto load = [&](const std::string& goal) {
+    const std::string path = (dir / "s.yaml").string();
+    std::ofstream(path) << "lama: scenario\nscene: " << Source("scenes/rod_over_pin.yaml")
+                        << "\nrobot: " << Source("robots/little_robot.yaml")
+                        << "\ndescription: '(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD SMALL-END-HOLE])'"
+                        << "\ngoal:\n  - " << goal << "\n";
+    return LoadScenario(path);
+  };
+  EXPECT_EQ(load("(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) 0.1 0.2)").goal.size(), 1u);
+  struct Bad {
+    std::string goal;
+    int col;
+    std::string fragment;
+  };
+  for (const Bad& b : std::vector<Bad>{
+           {"(FITS-IN OBJ1 OBJ2)", 14, "FITS-IN: expected an object reference [PART]"},
+           {"(FITS-IN [PISTON-PIN] [NO-SUCH])", 28, "unknown part NO-SUCH"},
+           {"(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) -1)", 57,
+            "PARTLY: expected a depth in inches, zero or more"},
+           {"(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) 0.3 0.2)", 61,
+            "the greatest depth is less than the least"},
+           {"(AGAINST ([PISTON-PIN] TOP) ([ROD] BOTTOM))", 5,
+            "a goal is checked on the final poses: expected FITS-IN, PARTLY, AND, OR or NOT"},
+       }) {
+    try {
+      load(b.goal);
+      ADD_FAILURE() << b.goal;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, 6) << e.what();
+      EXPECT_EQ(e.where().col, b.col) << e.what();
+      EXPECT_NE(e.message().find(b.fragment), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -47,9 +47,18 @@ struct BadCase {
 
 TEST(ReaderTest, PreciseErrors) {
   const BadCase cases[] = {
-      {"(a (b c)", 1, 1, "unclosed '('"},         {"(a b))", 1, 6, "unexpected ')'"},
-      {"\n  \"abc", 2, 3, "unterminated string"}, {"(a ]", 1, 4, "closes the '('"},
-      {"'", 1, 1, "quote ' must be followed"},    {"(a \"x\\q\")", 1, 7, "unknown escape"},
+      {"(a (b c)", 1, 1, "unclosed '('"},
+      {"(a b))", 1, 6, "unexpected ')'"},
+      {"\n  \"abc", 2, 3, "unterminated string"},
+      {"(a ]", 1, 4, "closes the '('"},
+      {"'", 1, 1, "quote ' must be followed"},
+      {"(a \"x\\q\")", 1, 7, "unknown escape"},
+      {"(SETQ A 1e999)", 1, 9, "number 1e999 is out of range"},
+      {"(SETQ A -1e400)", 1, 9, "out of range"},
+      // A string that lost its closing quote pairs with the next string's opening one: the
+      // quote left over is reported, and the string that ran over lines is named.
+      {"(MOVE X TO 1 WHILE (XFORCE < \"stop))\n(ERROR \"blocked\" 1 \"in\")", 2, 23,
+       "the string opened at 1:30 runs over 2 lines: is its closing quote missing?"},
   };
   for (const BadCase& c : cases) {
     try {
