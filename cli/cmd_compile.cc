@@ -6,8 +6,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "cli/complete_plan.h"
@@ -38,6 +42,58 @@ std::string FindStrategies(const CompileOptions& opt) {
                             "the strategy library; give it with --strategies DIR");
 }
 
+// The shipped strategies and the built-in error policy generate programs that pass the checker
+// (tests/feedback); a program that does not comes from a user's strategy file or policy: an
+// unknown parameter or function in a step's forms or in a policy's action. Each error is reported
+// at the strategy step the generated line comes from (the ";; LABEL  (strategy step FILE:L:C)"
+// comment above it), with the generated line; exit 2.
+[[noreturn]] void ReportUncheckedProgram(const std::string& program,
+                                         const llama::CheckResult& check,
+                                         const std::string& policy) {
+  std::vector<std::string> lines;
+  {
+    std::istringstream in(program);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+  }
+  const std::string marker = "(strategy step ";
+  std::optional<InputError> first;
+  for (const llama::Diagnostic& d : check.errors) {
+    const int line = d.where.line;
+    SourceLocation step;
+    for (int i = std::min<int>(line, static_cast<int>(lines.size())) - 1; i >= 0; --i) {
+      const std::string& l = lines[static_cast<std::size_t>(i)];
+      const std::size_t at = l.rfind(marker);
+      if (l.rfind(";;", 0) != 0 || at == std::string::npos) continue;
+      // FILE:LINE:COL)
+      const std::string where = l.substr(at + marker.size(), l.size() - at - marker.size() - 1);
+      const std::size_t c2 = where.rfind(':');
+      const std::size_t c1 = c2 == std::string::npos ? c2 : where.rfind(':', c2 - 1);
+      if (c1 == std::string::npos) break;
+      step.file = where.substr(0, c1);
+      step.line = std::atoi(where.substr(c1 + 1, c2 - c1 - 1).c_str());
+      step.col = std::atoi(where.substr(c2 + 1).c_str());
+      break;
+    }
+    const std::string generated = line >= 1 && line <= static_cast<int>(lines.size())
+                                      ? lines[static_cast<std::size_t>(line - 1)]
+                                      : std::string();
+    std::string message =
+        "the program generated for this strategy step does not check: " + d.message +
+        " (generated line " + std::to_string(line) + ":" + std::to_string(d.where.col) + ": " +
+        generated + ")";
+    if (!policy.empty()) message += "; the step's own forms, or an action of " + policy;
+    InputError e(
+        step.file.empty() ? SourceLocation{"the generated program", line, d.where.col} : step,
+        message);
+    if (!first) {
+      first = e;
+    } else {
+      std::cerr << e.what() << "\n";
+    }
+  }
+  throw *first;
+}
+
 int RunCompile(const CompileOptions& opt) {
   const lama::StrategyLibrary library = lama::StrategyLibrary::LoadDirectory(FindStrategies(opt));
   const feedback::ErrorPolicy policy =
@@ -56,10 +112,7 @@ int RunCompile(const CompileOptions& opt) {
   // The generated program must pass the checker before it is written (issue #4).
   const llama::CheckResult check = llama::ReadAndCheck(
       result.program, opt.output, scenario.robot, llama::ParameterTable::FromRobot(scenario.robot));
-  if (!check.ok()) {
-    for (const llama::Diagnostic& d : check.errors) std::cerr << d.ToString() << "\n";
-    throw InternalError("the generated program does not pass the LLAMA checker");
-  }
+  if (!check.ok()) ReportUncheckedProgram(result.program, check, opt.policy);
   WriteFileAtomically(opt.output, result.program);
   if (!opt.predictions.empty())
     WriteFileAtomically(opt.predictions, result.predictions.dump(2) + "\n");

@@ -14,6 +14,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/output.h"
+#include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/constraints/goal.h"
 #include "engine/model/loader.h"
@@ -160,7 +161,8 @@ void RegisterExec(CLI::App& app, Runner* run) {
   cmd->add_option("PROGRAM", opt->program, "the LLAMA program (.llama)")->required();
   cmd->add_option("--scenario", opt->scenario, "scenario YAML file (scene, robot, goal)")
       ->required();
-  cmd->add_option("--seed", opt->seed, "seed of every random draw of the robot (default 1)");
+  cmd->add_option("--seed", opt->seed, "seed of every random draw of the robot (default 1)")
+      ->check(SeedNumber());
   cmd->add_option("--trace", opt->trace,
                   "write the trace, one JSON object per motion (docs/llama.md), to FILE");
   cmd->add_option("--param", opt->params,
@@ -173,7 +175,8 @@ void RegisterExec(CLI::App& app, Runner* run) {
   cmd->add_flag("--no-noise", opt->no_noise,
                 "no positioning error, placement uncertainty or sensor noise (simulated robot)");
   cmd->add_option("--max-statements", opt->max_statements,
-                  "stop a run after this many evaluated forms (default 2e8)");
+                  "stop a run after this many evaluated forms (default 2e8)")
+      ->check(WholeAtLeast(1));
   cmd->add_flag("--json", opt->json,
                 "print a JSON summary: status, error, motions, terminations, final_axes and, when "
                 "the scenario has a goal, goal_met on the true final poses");

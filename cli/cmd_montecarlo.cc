@@ -18,6 +18,7 @@
 #include "cli/data_files.h"
 #include "cli/exit_codes.h"
 #include "cli/output.h"
+#include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "montecarlo/export.h"
@@ -115,6 +116,7 @@ mc::Study MakeStudy(const MonteCarloCliOptions& opt) {
 }
 
 int RunMonteCarlo(MonteCarloCliOptions& opt) {
+  CheckOutputDirectory("--out", opt.run.out_dir);
   const mc::Study study = MakeStudy(opt);
   if (!opt.shard.empty()) opt.run.shard = mc::ParseShard(opt.shard);
   if (opt.run.jobs < 0) throw InputError(SourceLocation{"--jobs"}, "expected a number >= 0");
@@ -153,7 +155,8 @@ void RegisterMonteCarlo(CLI::App& app, Runner* run) {
   cmd->add_option("--study", opt->study, "a study file: grid and arms (docs/montecarlo.md)");
   opt->trials_opt =
       cmd->add_option("--trials", opt->trials, "trials (per arm and grid cell; default 100)");
-  opt->seed_opt = cmd->add_option("--seed", opt->seed, "the run's seed (default 1)");
+  opt->seed_opt =
+      cmd->add_option("--seed", opt->seed, "the run's seed (default 1)")->check(SeedNumber());
   cmd->add_option("--jobs", opt->run.jobs, "worker processes (default: every core)");
   cmd->add_option("--out", opt->run.out_dir, "output directory (default montecarlo_out)");
   cmd->add_option("--vary", opt->vary,
@@ -182,6 +185,7 @@ void RegisterMerge(CLI::App& app, Runner* run) {
   cmd->add_flag("--json", opt->json, "print summary.json instead of the text summary");
   cmd->callback([run, opt] {
     *run = [opt] {
+      CheckOutputDirectory("--out", opt->out);
       const nlohmann::json summary = mc::MergeRuns(opt->dirs, opt->out);
       std::cout << (opt->json ? summary.dump(2) + "\n" : mc::SummaryText(summary));
       return kExitOk;

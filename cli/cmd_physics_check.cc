@@ -10,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "robots/physics_checks.h"
@@ -106,7 +107,8 @@ void RegisterPhysicsCheck(CLI::App& app, Runner* run) {
   cmd->add_flag("--json", opt->json,
                 "print a JSON object: one member per check with its figures and `pass`, and "
                 "`realtime_factor` (simulated s per wall s)");
-  cmd->add_option("--seed", opt->seed, "seed of every random draw (default 1)");
+  cmd->add_option("--seed", opt->seed, "seed of every random draw (default 1)")
+      ->check(SeedNumber());
   cmd->add_option("--scenario", opt->scenario,
                   "the rod-on-pin scenario the set-ups are built from (default "
                   "scenarios/rod_on_pin.yaml)");

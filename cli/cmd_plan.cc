@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/data_files.h"
 #include "cli/exit_codes.h"
+#include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "planner/assembly/planner.h"
@@ -90,7 +91,7 @@ void RegisterPlan(CLI::App& app, Runner* run) {
                 "decide whether a part let go on a pin stays as placed by settling it in the "
                 "Bullet world (Fig 6.2) instead of the static center-of-mass test");
   cmd->add_option("--max-nodes", opt->max_nodes, "bound on the search (operator applications)")
-      ->check(CLI::PositiveNumber);
+      ->check(WholeAtLeast(1));
   cmd->callback([opt, run] { *run = [opt] { return RunPlan(*opt); }; });
 }
 

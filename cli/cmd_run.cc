@@ -16,6 +16,7 @@
 #include "cli/exit_codes.h"
 #include "cli/output.h"
 #include "cli/run_pipeline.h"
+#include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
 #include "planner/feedback/compiler.h"
@@ -87,8 +88,9 @@ void CompileInto(RunRequest* req, const std::string& dir) {
 
 int RunRun(RunCliOptions& opt) {
   RunRequest& req = opt.request;
-  if (req.program_path.empty()) CompileInto(&req, opt.out);
+  CheckOutputDirectory("--out", opt.out);
   ParseSize(opt.size, &req.render);
+  if (req.program_path.empty()) CompileInto(&req, opt.out);
   req.noise = !opt.no_noise;
   req.render.progress = !opt.json;
   const RunOutcome o = ExecuteRun(req, opt.out);
@@ -128,7 +130,8 @@ void RegisterRun(CLI::App& app, Runner* run) {
       "the LLAMA program to run (default: the scenario's plan compiled as by lama compile)");
   cmd->add_option("--predictions", opt->request.predictions_path,
                   "predictions.json of the program (docs/predictions.md)");
-  cmd->add_option("--seed", opt->request.seed, "seed of every random draw (default 1)");
+  cmd->add_option("--seed", opt->request.seed, "seed of every random draw (default 1)")
+      ->check(SeedNumber());
   cmd->add_option("--out", opt->out, "output directory (default run_out)");
   cmd->add_flag("--no-noise", opt->no_noise,
                 "no positioning error, placement uncertainty or sensor noise");
@@ -138,11 +141,13 @@ void RegisterRun(CLI::App& app, Runner* run) {
   cmd->add_option("--param", opt->request.params, "set a parameter: NAME=VALUE; repeatable");
   cmd->add_flag("--frames", opt->request.render.frames, "write DIR/frames/frame_NNNNN.png");
   cmd->add_flag("--video", opt->request.render.video, "write DIR/video.mp4 (H.264, ffmpeg)");
-  cmd->add_option("--fps", opt->request.render.fps, "frames per simulated second (default 25)");
+  cmd->add_option("--fps", opt->request.render.fps, "frames per simulated second (default 25)")
+      ->check(FiniteIn(0, 240, true));
   cmd->add_option("--camera", opt->request.render.camera, "overview or closeup (default)");
   cmd->add_option("--size", opt->size, "frame size WIDTHxHEIGHT (default 640x480)");
   cmd->add_option("--tolerance", opt->request.contact_tolerance,
-                  "in (rad) added to every predicted contact range (default 0.002)");
+                  "in (rad) added to every predicted contact range (default 0.002)")
+      ->check(FiniteIn(0, 1));
   cmd->add_flag("--json", opt->json, "print result.json instead of the table");
   cmd->callback([run, opt] { *run = [opt] { return RunRun(*opt); }; });
 }

@@ -1,5 +1,7 @@
 #include "cli/output.h"
 
+#include <filesystem>
+
 #include "engine/common/error.h"
 #include "engine/common/units.h"
 
@@ -132,6 +134,15 @@ nlohmann::json RobotToJson(const RobotModel& robot) {
             {"force_bias", robot.sensor.force_bias_n},
             {"force_quantum", robot.sensor.force_quantum_n}}},
           {"parameters", robot.parameters}};
+}
+
+void CheckOutputDirectory(const std::string& flag, const std::string& dir) {
+  std::error_code ec;
+  if (dir.empty()) throw InputError(SourceLocation{flag, 0, 0}, "expected a directory, got ''");
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
+    throw InputError(SourceLocation{flag, 0, 0},
+                     "'" + dir + "' exists and is not a directory: give a directory to write into");
+  }
 }
 
 }  // namespace lama::cli

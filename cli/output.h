@@ -20,6 +20,10 @@ nlohmann::json PartToJson(const Part& part, const SceneModel* scene);
 nlohmann::json SceneToJson(const SceneModel& scene);
 nlohmann::json RobotToJson(const RobotModel& robot);
 
+// Refuses (InputError naming `flag`) an output directory that exists as something else, such as a
+// regular file; a missing directory is created by the command (with its parents).
+void CheckOutputDirectory(const std::string& flag, const std::string& dir);
+
 // engine/common/atomic_file.h
 using lama::WriteFileAtomically;
 

@@ -373,9 +373,10 @@ nlohmann::json MergeRuns(const std::vector<std::string>& dirs, const std::string
     const Shard shard = store.shard().empty() ? Shard{} : ParseShard(store.shard());
     if (count == 0) count = shard.count;
     if (shard.count != count) {
-      throw InputError(
-          SourceLocation{StorePath(dir)},
-          fmt::format("is shard {} but the others are of {} shards", store.shard(), count));
+      const std::string what =
+          store.shard().empty() ? "is a whole run, not a shard," : "is shard " + store.shard();
+      throw InputError(SourceLocation{StorePath(dir)},
+                       fmt::format("{} but the others are of {} shards", what, count));
     }
     if (!shards.insert(store.shard()).second && count > 1) {
       throw InputError(SourceLocation{StorePath(dir)},
@@ -399,9 +400,28 @@ nlohmann::json MergeRuns(const std::vector<std::string>& dirs, const std::string
                                  "is not given or not finished; rerun it to finish it)",
                                  total - missing, total, missing));
   }
+  // The output may be a fresh directory or a merge of this same run, never a shard or another
+  // run's results: those would be lost.
+  const std::string target = StorePath(out_dir);
+  std::error_code ec;
+  for (const std::string& dir : dirs) {
+    if (fs::equivalent(StorePath(dir), target, ec)) {
+      throw InputError(SourceLocation{"--out"},
+                       "'" + out_dir +
+                           "' is one of the directories being "
+                           "merged; give a new directory for the merged run");
+    }
+  }
+  if (fs::exists(target)) {
+    const TrialStore existing = TrialStore::OpenExisting(target);
+    if (existing.fingerprint() != fingerprint || !existing.shard().empty()) {
+      throw InputError(SourceLocation{target},
+                       "holds the trials of another run or shard; lama merge does not overwrite "
+                       "it: give a new directory for the merged run");
+    }
+  }
   fs::create_directories(out_dir);
   // Written beside the target and renamed into place: whole or not at all.
-  const std::string target = StorePath(out_dir);
   const std::string temp = target + ".merging";
   for (const std::string& f : {temp, temp + "-wal", temp + "-shm"}) fs::remove(f);
   {

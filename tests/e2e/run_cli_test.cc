@@ -169,6 +169,13 @@ TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
       {{"--predictions", bad_json}, "bad.json:2:"},
       {{"--predictions", bad_axis}, "unknown axis 'Q'"},
       {{"--size", "100"}, "WIDTHxHEIGHT"},
+      // Numeric options are checked before anything runs: a rate of 1e9 frames per second
+      // would write frames until the disk fills, a NaN tolerance would match everything.
+      {{"--frames", "--fps", "0"}, "--fps: expected a finite number in (0, 240], got 0"},
+      {{"--frames", "--fps", "1e9"}, "--fps: expected a finite number in (0, 240]"},
+      {{"--tolerance", "nan"}, "--tolerance: expected a finite number in [0, 1], got nan"},
+      {{"--tolerance", "-1"}, "--tolerance: expected a finite number in [0, 1]"},
+      {{"--seed", "-1"}, "--seed: expected a whole number in [0, 18446744073709551615]"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = {"run", kScenario, "--program", kProgram, "--out", out};
@@ -178,6 +185,17 @@ TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(fs::path(out) / "result.json"));
+  // --out naming a file: refused, naming the option; the file is left as it was.
+  const std::string file = TempFile("not_a_dir", "keep\n");
+  CliResult r = RunLama({"run", kScenario, "--program", kProgram, "--out", file});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--out: error: '" + file + "' exists and is not a directory"),
+            std::string::npos)
+      << r.err;
+  std::ifstream in(file);
+  std::string kept;
+  std::getline(in, kept);
+  EXPECT_EQ(kept, "keep");
 }
 
 TEST(RunCliTest, WithoutAProgramThePlanIsCompiledAndItsPredictionsChecked) {

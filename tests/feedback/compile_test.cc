@@ -47,7 +47,7 @@ void WriteFile(const std::string& path, const std::string& text) {
 std::string VariantScenario(const std::string& name,
                             const std::vector<std::pair<std::string, std::string>>& edits,
                             const std::string& scenario_file = "rod_on_pin.yaml") {
-  const fs::path dir = fs::temp_directory_path() / ("lama_feedback_" + name);
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / ("lama_feedback_" + name);
   fs::remove_all(dir);
   for (const char* sub : {"scenes", "robots", "scenarios"}) fs::create_directories(dir / sub);
   for (const auto& e : fs::directory_iterator(Src("scenes"))) {
@@ -326,12 +326,44 @@ TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
         << e.what();
   }
   // The CLI exits 3 naming it.
-  const testing::CliResult r =
-      testing::RunLama({"compile", path, "-o", (fs::temp_directory_path() / "fat.llama").string(),
-                        "--strategies", Src("scenarios/strategies")});
+  const testing::CliResult r = testing::RunLama(
+      {"compile", path, "-o", (fs::path(LAMA_BINARY_DIR) / "tmp" / "fat.llama").string(),
+       "--strategies", Src("scenarios/strategies")});
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(r.err.find("prerequisite (FITS-IN"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("radial clearance -0.004 in"), std::string::npos) << r.err;
+}
+
+// A user's strategy file with a misspelt parameter generates a program the checker refuses: the
+// CLI reports it at the strategy step it comes from (exit 2, nothing written), not as a bug.
+TEST(FeedbackCompileTest, AStrategyThatDoesNotCheckIsReportedAtItsStep) {
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "lama_feedback_typo";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  fs::copy(Src("scenarios/strategies"), dir / "strategies");
+  const std::string lisp = (dir / "strategies" / "peg_in_hole.lisp").string();
+  std::string text = ReadFile(lisp);
+  const std::string from = "(YFORCE = \"MAINTAIN-CONTACT\")";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "(YFORCE = \"MAINTAIN-CONTACTT\")");
+  WriteFile(lisp, text);
+  int step_line = 1;
+  for (std::size_t i = 0; i < at; ++i) step_line += text[i] == '\n' ? 1 : 0;
+  const std::string out = (dir / "p.llama").string();
+  const testing::CliResult r =
+      testing::RunLama({"compile", Src("scenarios/rod_on_pin.yaml"), "-o", out, "--strategies",
+                        (dir / "strategies").string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(lisp + ":" + std::to_string(step_line) +
+                       ":3: error: the program generated "
+                       "for this strategy step does not "
+                       "check: unknown parameter "
+                       "\"maintain-contactt\""),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(FeedbackCompileTest, AClearanceBeyondThePreReqIsInfeasible) {
@@ -360,7 +392,7 @@ class FeedbackGoldenTest : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(FeedbackGoldenTest, ProgramAndPredictions) {
   const std::string name = GetParam();
-  const fs::path dir = fs::temp_directory_path() / ("lama_feedback_golden_" + name);
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / ("lama_feedback_golden_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
   const testing::CliResult r =
@@ -756,7 +788,7 @@ TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
 // let go; the piston picked up, carried, landed on the pin, mated and pushed 0.25 in onto it, the
 // probes after the push find it on the pin, and the piston is let go: the goal is met.
 TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfPutsThePistonOnThePin) {
-  const fs::path dir = fs::temp_directory_path() / "lama_feedback_pp_run";
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "lama_feedback_pp_run";
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string prog = (dir / "p.llama").string();
@@ -775,7 +807,7 @@ TEST(FeedbackPickPlaceTest, TheCompiledFirstHalfPutsThePistonOnThePin) {
 // declared place, leaves the fingers closed on nothing - a located ERROR at the GRASP's check, the
 // run's exit 1; a missing piston the same at the second GRASP.
 TEST(FeedbackPickPlaceTest, TheGraspChecksCatchMissingAndMisplacedParts) {
-  const fs::path dir = fs::temp_directory_path() / "lama_feedback_pp_faults";
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "lama_feedback_pp_faults";
   struct Case {
     std::string fault, message;
   };

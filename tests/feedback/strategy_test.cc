@@ -53,7 +53,8 @@ TEST(StrategyLibraryTest, ExpandsCallsAsMacros) {
 }
 
 TEST(StrategyLibraryTest, AUserAddsAStrategyByWritingAFile) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "lama_strategy_test";
+  const std::filesystem::path dir =
+      std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "lama_strategy_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   for (const auto& e : std::filesystem::directory_iterator(LibraryDir())) {

@@ -19,7 +19,7 @@ namespace {
 
 TEST(ForceVsPosition, ForceFeedbackBeatsPositionOnlyAtTheThesisFit) {
   const std::string out =
-      (std::filesystem::temp_directory_path() / "lama_mc_force_vs_position").string();
+      (std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "lama_mc_force_vs_position").string();
   std::filesystem::remove_all(out);
   const CliResult r = RunLama({"montecarlo", "--study", "scenarios/studies/force_vs_position.yaml",
                                "--out", out, "--jobs", "2"});

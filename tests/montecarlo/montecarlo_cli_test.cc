@@ -29,7 +29,7 @@ const std::string kScenario = "scenarios/rod_on_pin.yaml";
 const std::string kForce = "scenarios/programs/rod_on_pin_force.llama";
 
 std::string Out(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("lama_mc_e2e_" + name);
+  const fs::path p = fs::path(LAMA_BINARY_DIR) / "tmp" / ("lama_mc_e2e_" + name);
   fs::remove_all(p);
   return p.string();
 }
@@ -189,6 +189,22 @@ TEST(MonteCarloCli, TwoLocalShardsMergeToTheSingleRun) {
   EXPECT_EQ(Read(merged + "/trials.csv"), Read(ReferenceRun() + "/trials.csv"));
   EXPECT_EQ(Deterministic(merged), Deterministic(ReferenceRun()));
   EXPECT_NE(m.out.find("succeeded"), std::string::npos) << m.out;
+  // Merged again into the same directory: the same files.
+  ASSERT_EQ(RunLama({"merge", a, b, "--out", merged}).exit_code, 0);
+  EXPECT_EQ(Read(merged + "/trials.csv"), Read(ReferenceRun() + "/trials.csv"));
+  // Never into one of the shards (its trials would be lost), nor over another run.
+  const std::string shard_store = Read(a + "/trials.csv");
+  const CliResult into_shard = RunLama({"merge", a, b, "--out", a});
+  EXPECT_EQ(into_shard.exit_code, 2);
+  EXPECT_NE(into_shard.err.find("is one of the directories being merged"), std::string::npos)
+      << into_shard.err;
+  EXPECT_EQ(Read(a + "/trials.csv"), shard_store);
+  // A whole run given with shards is named as such.
+  const CliResult whole = RunLama({"merge", a, ReferenceRun(), "--out", Out("whole")});
+  EXPECT_EQ(whole.exit_code, 2);
+  EXPECT_NE(whole.err.find("is a whole run, not a shard, but the others are of 2 shards"),
+            std::string::npos)
+      << whole.err;
 
   // A shard of another run (other seed) does not merge.
   const std::string other = Out("other");
@@ -200,6 +216,12 @@ TEST(MonteCarloCli, TwoLocalShardsMergeToTheSingleRun) {
   const CliResult mixed = RunLama({"merge", a, other, "--out", Out("mixed")});
   EXPECT_EQ(mixed.exit_code, 2);
   EXPECT_NE(mixed.err.find("different run"), std::string::npos) << mixed.err;
+  const std::string other_store = Read(other + "/trials.csv");
+  const CliResult over_other = RunLama({"merge", a, b, "--out", other});
+  EXPECT_EQ(over_other.exit_code, 2);
+  EXPECT_NE(over_other.err.find("holds the trials of another run or shard"), std::string::npos)
+      << over_other.err;
+  EXPECT_EQ(Read(other + "/trials.csv"), other_store);
 }
 
 TEST(MonteCarloCli, StudyWithArmsAndGrid) {

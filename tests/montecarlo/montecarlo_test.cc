@@ -29,7 +29,7 @@ std::shared_ptr<const Scenario> RodOnPin() {
 }
 
 std::string TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("lama_mc_unit_" + name);
+  const fs::path p = fs::path(LAMA_BINARY_DIR) / "tmp" / ("lama_mc_unit_" + name);
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
