@@ -1,7 +1,7 @@
 # The first half of the piston plan (thesis Fig 1.8, steps 1-6): pick the pin up from the table,
 # clamp it in the vise, pick the piston up by its body (its crown down, the cavity up) and put its
 # pin-hole partly onto the pin. Every motion is compiled from the state the previous steps leave
-# (docs/feedback.md, "Plan steps"). Format: docs/scenarios.md.
+# (docs/strategies.md, "Plan steps and the plan's state"). Format: docs/scenarios.md.
 lama: scenario
 name: piston-on-pin
 scene: ../scenes/piston_start.yaml

@@ -4,8 +4,8 @@
 # force feedback with position only.
 #   scripts/rod_on_pin_study.sh [ROBOT] [N]      (default: simulated 20)
 # With the Bullet robot of issue #3 (ROBOT=simulated) the force-feedback program meets the
-# goal in 20 of 20 seeds and the position-only one in none (tests/e2e/rod_on_pin_study_*). The kinematic robot
-# models no holes, so both fail there.
+# goal in 19 of 20 seeds and the position-only one in none (tests/e2e/rod_on_pin_study_*). The
+# kinematic robot models no holes, so both fail there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 robot="${1:-simulated}"
