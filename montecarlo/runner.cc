@@ -237,7 +237,35 @@ Shard ParseShard(const std::string& text) {
   return Shard{static_cast<int>(k), static_cast<int>(n)};
 }
 
+namespace {
+RunReport RunStudyIn(const Study& study, ProgramSource& source, const RunOptions& options);
+}  // namespace
+
+// A run refused for bad input before any trial finished leaves no trial store behind (it would
+// hold the refused run's fingerprint, and the corrected run would be refused as "a different
+// run"); a store that was there before, or holds trials, stays.
 RunReport RunStudy(const Study& study, ProgramSource& source, const RunOptions& options) {
+  const std::string store = StorePath(options.out_dir);
+  const bool fresh = !fs::exists(store);
+  try {
+    return RunStudyIn(study, source, options);
+  } catch (const InputError&) {
+    if (fresh && fs::exists(store)) {
+      bool empty = false;
+      try {
+        empty = TrialStore::OpenExisting(store).FinishedTrials().empty();
+      } catch (const std::exception&) {
+      }
+      if (empty) {
+        for (const std::string& f : {store, store + "-wal", store + "-shm"}) fs::remove(f);
+      }
+    }
+    throw;
+  }
+}
+
+namespace {
+RunReport RunStudyIn(const Study& study, ProgramSource& source, const RunOptions& options) {
   const auto t0 = Clock::now();
   fs::create_directories(options.out_dir);
   Preflight(study, source, options.out_dir);
@@ -354,6 +382,7 @@ RunReport RunStudy(const Study& study, ProgramSource& source, const RunOptions& 
   report.summary["programs"] = source.Describe();
   return report;
 }
+}  // namespace
 
 nlohmann::json MergeRuns(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw InputError(SourceLocation{"lama merge"}, "no directories to merge");

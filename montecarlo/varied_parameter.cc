@@ -94,7 +94,12 @@ TrialWorld MakeTrialWorld(const std::shared_ptr<const Scenario>& base,
         Part& host = s.scene.parts[static_cast<std::size_t>(fit.hole_part)];
         Primitive& hole = host.components[static_cast<std::size_t>(fit.hole_component)].primitive;
         hole.radius = peg + v;
-        if (const std::string bad = hole.Validate(); !bad.empty()) {
+        const Component& hole_c = host.components[static_cast<std::size_t>(fit.hole_component)];
+        std::string bad = hole.Validate();
+        if (bad.empty() && hole_c.parent >= 0) {
+          bad = HoleOutsideHost(hole_c, host.components[static_cast<std::size_t>(hole_c.parent)]);
+        }
+        if (!bad.empty()) {
           throw InputError(
               SourceLocation{"--vary"},
               fmt::format("clearance {} in: the hole of radius {} in: {}", v, hole.radius, bad));

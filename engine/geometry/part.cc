@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "engine/common/error.h"
@@ -332,6 +334,60 @@ MassProperties MouthChamferMass(const Part& part, int hole, double density_g_cm3
     AccumulateMass(ring, RigidTransform::Identity(), 1, &total);
   }
   return total;
+}
+
+namespace {
+std::string FormatG(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v + 0.0);
+  return buf;
+}
+}  // namespace
+
+std::string HoleOutsideHost(const Component& hole, const Component& host) {
+  if (host.primitive.is_hole()) {
+    return ("hole " + hole.name + " is placed in " + host.name +
+            ", which is itself a hole; a hole must be cut from a solid component");
+  }
+  // The hole in the host's frame.
+  const RigidTransform X_host_hole = host.X_PC.inverse() * hole.X_PC;
+  const Eigen::Vector3d extent = X_host_hole.rotation().cwiseAbs() * hole.primitive.HalfExtents();
+  const Eigen::Vector3d lo = X_host_hole.translation() - extent;
+  const Eigen::Vector3d hi = X_host_hole.translation() + extent;
+  const Eigen::Vector3d h = host.primitive.HalfExtents();
+  constexpr double kTol = 1e-9;
+  if (host.primitive.is_cylindrical()) {
+    // The hole's cross-section, seen along the host's axis, must stay inside the host's circle
+    // except where the hole runs out through the curved side (a through-hole across the axis).
+    const Eigen::Vector3d hole_axis_in_host = X_host_hole.rotation().col(2);
+    const bool coaxial = std::abs(hole_axis_in_host.z()) > 1 - 1e-9;
+    if (coaxial && hole.primitive.is_cylindrical()) {
+      const double r_needed =
+          std::hypot(X_host_hole.translation().x(), X_host_hole.translation().y()) +
+          hole.primitive.radius;
+      if (r_needed >= host.primitive.radius - kTol) {
+        return ("hole " + hole.name + " (radius " + FormatG(hole.primitive.radius) +
+                ") is larger than its host " + host.name + " (radius " +
+                FormatG(host.primitive.radius) + ")");
+      }
+    }
+  }
+  const char* axes = "xyz";
+  int full = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (lo[i] < -h[i] - kTol || hi[i] > h[i] + kTol) {
+      return ("hole " + hole.name + " is larger than its host " + host.name +
+              ": along the host's " + axes[i] + " axis it spans [" + FormatG(lo[i]) + ", " +
+              FormatG(hi[i]) + "] but the host spans [" + FormatG(-h[i]) + ", " + FormatG(h[i]) +
+              "]");
+    }
+    if (hi[i] - lo[i] >= 2 * h[i] - kTol) ++full;
+  }
+  if (full >= 2) {
+    return ("hole " + hole.name + " is larger than its host " + host.name +
+            ": it spans the whole host along two axes and would cut it apart");
+  }
+  return {};
 }
 
 }  // namespace lama

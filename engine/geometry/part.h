@@ -140,4 +140,9 @@ MassProperties Part::ComputeMass(DensityOf density_g_cm3) const {
   return total;
 }
 
+// Why `hole` (a hole component of a part) does not fit inside `host` (the solid it is cut from),
+// or "" when it does: a hole in a hole, a coaxial cylinder-hole as wide as its cylinder, a hole
+// beyond its host's box, or one spanning the host along two axes (cutting it apart).
+std::string HoleOutsideHost(const Component& hole, const Component& host);
+
 }  // namespace lama

@@ -1,5 +1,7 @@
 // Scenario files, file-kind detection, assembly-form validation and scene saving.
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -197,6 +199,36 @@ void ValidateGoalForm(const sexpr::Node& form, const SceneModel& scene) {
                        form.ToString());
 }
 
+// The scene's hand and vise start where the robot's axes can be: the hand's position is the
+// axes x, y, z, its angle rz and its opening g; the vise's angle is vry and its opening vg.
+void CheckStartWithinTravel(const SceneModel& scene, const RobotModel& robot) {
+  const auto check = [&](Axis axis, double value, const SourceLocation& where, const char* what,
+                         bool angle) {
+    if (!robot.HasAxis(axis) || where.line == 0) return;
+    const AxisSpec& a = robot.axis(axis);
+    if (value >= a.min - 1e-9 && value <= a.max + 1e-9) return;
+    const double unit = angle ? 180.0 / 3.14159265358979323846 : 1.0;
+    const char* u = angle ? " deg" : " in";
+    throw InputError(where, fmt::format("{} {:.6g}{} is outside the robot's travel of axis {}: "
+                                        "[{:.6g}, {:.6g}]{} ({})",
+                                        what, value * unit, u, ToString(axis), a.min * unit,
+                                        a.max * unit, u, a.loc.ToString()));
+  };
+  if (scene.hand.given) {
+    const HandStart& h = scene.hand;
+    check(Axis::kX, h.position_T.x(), h.position_loc, "the hand's x", false);
+    check(Axis::kY, h.position_T.y(), h.position_loc, "the hand's y", false);
+    check(Axis::kZ, h.position_T.z(), h.position_loc, "the hand's z", false);
+    check(Axis::kRZ, h.angle, h.angle_loc, "the hand's angle", true);
+    check(Axis::kG, h.opening, h.opening_loc, "the hand's opening", false);
+  }
+  if (scene.vise) {
+    check(Axis::kVRY, scene.vise->angle, scene.vise->angle_loc,
+          "the vise's angle (radians unless written deg)", true);
+    check(Axis::kVG, scene.vise->opening, scene.vise->opening_loc, "the vise's opening", false);
+  }
+}
+
 }  // namespace
 
 bool IsConstraintName(const std::string& upper_name) {
@@ -351,6 +383,7 @@ Scenario LoadScenarioDocument(const Document& doc) {
     }
   }
   s.robot = robot_detail::LoadRobotFromDocument(yaml::LoadFile(s.robot_file));
+  CheckStartWithinTravel(s.scene, s.robot);
   const YAML::Node desc = yaml::Required(doc, doc.root, "description", "scenario");
   s.description = ParseAssemblySteps(yaml::ReadSexprs(doc, desc), s.scene);
   if (s.description.empty()) doc.Fail(desc, "description: expected at least one operation");

@@ -123,47 +123,7 @@ std::string G(double v) {
 
 void CheckHoleFitsHost(const Document& doc, const YAML::Node& where, const Component& hole,
                        const Component& host) {
-  if (host.primitive.is_hole()) {
-    doc.Fail(where, "hole " + hole.name + " is placed in " + host.name +
-                        ", which is itself a hole; a hole must be cut from a solid component");
-  }
-  // The hole in the host's frame.
-  const RigidTransform X_host_hole = host.X_PC.inverse() * hole.X_PC;
-  const Eigen::Vector3d extent = X_host_hole.rotation().cwiseAbs() * hole.primitive.HalfExtents();
-  const Eigen::Vector3d lo = X_host_hole.translation() - extent;
-  const Eigen::Vector3d hi = X_host_hole.translation() + extent;
-  const Eigen::Vector3d h = host.primitive.HalfExtents();
-  constexpr double kTol = 1e-9;
-  if (host.primitive.is_cylindrical()) {
-    // The hole's cross-section, seen along the host's axis, must stay inside the host's circle
-    // except where the hole runs out through the curved side (a through-hole across the axis).
-    const Eigen::Vector3d hole_axis_in_host = X_host_hole.rotation().col(2);
-    const bool coaxial = std::abs(hole_axis_in_host.z()) > 1 - 1e-9;
-    if (coaxial && hole.primitive.is_cylindrical()) {
-      const double r_needed =
-          std::hypot(X_host_hole.translation().x(), X_host_hole.translation().y()) +
-          hole.primitive.radius;
-      if (r_needed >= host.primitive.radius - kTol) {
-        doc.Fail(where, "hole " + hole.name + " (radius " + G(hole.primitive.radius) +
-                            ") is larger than its host " + host.name + " (radius " +
-                            G(host.primitive.radius) + ")");
-      }
-    }
-  }
-  const char* axes = "xyz";
-  int full = 0;
-  for (int i = 0; i < 3; ++i) {
-    if (lo[i] < -h[i] - kTol || hi[i] > h[i] + kTol) {
-      doc.Fail(where, "hole " + hole.name + " is larger than its host " + host.name +
-                          ": along the host's " + axes[i] + " axis it spans [" + G(lo[i]) + ", " +
-                          G(hi[i]) + "] but the host spans [" + G(-h[i]) + ", " + G(h[i]) + "]");
-    }
-    if (hi[i] - lo[i] >= 2 * h[i] - kTol) ++full;
-  }
-  if (full >= 2) {
-    doc.Fail(where, "hole " + hole.name + " is larger than its host " + host.name +
-                        ": it spans the whole host along two axes and would cut it apart");
-  }
+  if (const std::string bad = HoleOutsideHost(hole, host); !bad.empty()) doc.Fail(where, bad);
 }
 
 // A chamfer's length (a cylinder's or a hole mouth's): 0 or more and less than the radius.
@@ -491,9 +451,13 @@ void ParseWorkcell(const Document& doc, const YAML::Node& node, SceneBuilder* b)
     vise.loc = doc.Where(v);
     vise.pivot_T =
         yaml::GetLengthVector(doc, yaml::Required(doc, v, "pivot", "vise"), "vise pivot");
-    if (YAML::Node a = v["angle"]) vise.angle = yaml::GetAngle(doc, a, "vise angle");
+    if (YAML::Node a = v["angle"]) {
+      vise.angle = yaml::GetAngle(doc, a, "vise angle");
+      vise.angle_loc = doc.Where(a);
+    }
     if (YAML::Node o = v["opening"]) {
       vise.opening = yaml::GetLength(doc, o, "vise opening");
+      vise.opening_loc = doc.Where(o);
       if (vise.opening < 0) doc.Fail(o, "vise opening must not be negative");
     }
     // The jaws are placed by the vise's angle and opening; only the pedestal has a center.
@@ -532,11 +496,17 @@ void ParseWorkcell(const Document& doc, const YAML::Node& node, SceneBuilder* b)
   }
   if (YAML::Node h = node["hand"]) {
     yaml::CheckKeys(doc, h, "hand", {"position", "angle", "opening", "note"});
-    b->scene.hand.position_T =
-        yaml::GetLengthVector(doc, yaml::Required(doc, h, "position", "hand"), "hand position");
-    if (YAML::Node a = h["angle"]) b->scene.hand.angle = yaml::GetAngle(doc, a, "hand angle");
-    if (YAML::Node o = h["opening"])
+    const YAML::Node position = yaml::Required(doc, h, "position", "hand");
+    b->scene.hand.position_T = yaml::GetLengthVector(doc, position, "hand position");
+    b->scene.hand.position_loc = doc.Where(position);
+    if (YAML::Node a = h["angle"]) {
+      b->scene.hand.angle = yaml::GetAngle(doc, a, "hand angle");
+      b->scene.hand.angle_loc = doc.Where(a);
+    }
+    if (YAML::Node o = h["opening"]) {
       b->scene.hand.opening = yaml::GetNonNegative(doc, o, "hand opening");
+      b->scene.hand.opening_loc = doc.Where(o);
+    }
     b->scene.hand.given = true;
   }
 }

@@ -54,6 +54,7 @@ struct Vise {
   Eigen::Vector3d pedestal_center_T = Eigen::Vector3d::Zero();  // fixed block under the jaws
   std::string material;
   SourceLocation loc;
+  SourceLocation angle_loc, opening_loc;  // where `angle` and `opening` are written (if they are)
 
   // X_TV for a vise rotation `vry`.
   RigidTransform X_TV(double vry) const;
@@ -76,6 +77,8 @@ struct HandStart {
   double angle = 0.0;    // rz
   double opening = 1.0;  // g
   bool given = false;    // false: the robot's home values are used
+  // Where each value is written (line 0: not written).
+  SourceLocation position_loc, angle_loc, opening_loc;
 };
 
 enum class PlacementFrame { kTable, kVise, kHand };

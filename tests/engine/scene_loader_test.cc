@@ -417,5 +417,46 @@ TEST(ScenarioLoaderTest, GoalsAreCheckedWhenRead) {
   }
 }
 
+// The hand's start and the vise's angle are the robot's axes at the start of a run: outside the
+// robot's travel, the scenario is refused at the value.
+TEST(ScenarioLoaderTest, TheStartIsWithinTheRobotsTravel) {
+  const std::filesystem::path dir = std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "travel";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(Source("scenes/rod_over_pin.yaml"));
+  const std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto load = [&](const std::string& from, const std::string& to) {
+    std::string text = scene;
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    text.replace(text.find("include: [enya15_parts.yaml, little_robot_cell.yaml]"),
+                 std::string("include: [enya15_parts.yaml, little_robot_cell.yaml]").size(),
+                 "include: [" + Source("scenes/enya15_parts.yaml") + ", " +
+                     Source("scenes/little_robot_cell.yaml") + "]");
+    std::ofstream(dir / "scene.yaml") << text;
+    const std::string path = (dir / "s.yaml").string();
+    std::ofstream(path)
+        << "lama: scenario\nscene: scene.yaml\nrobot: " << Source("robots/little_robot.yaml")
+        << "\ndescription: '(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD SMALL-END-HOLE])'\n";
+    return LoadScenario(path);
+  };
+  EXPECT_NO_THROW(load("angle: 0 deg", "angle: 10 deg"));
+  const auto expect = [&](const std::string& from, const std::string& to, int line,
+                          const std::string& fragment) {
+    try {
+      load(from, to);
+      ADD_FAILURE() << to;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_NE(e.message().find(fragment), std::string::npos) << e.what();
+    }
+  };
+  expect("position: [2.48, 0.0, 1.844]", "position: [2.48, 0.0, 9.844]", 18,
+         "the hand's z 9.844 in is outside the robot's travel of axis Z: [0, 4] in");
+  expect("angle: 0 deg", "angle: 30", 11,
+         "the vise's angle (radians unless written deg) 1718.87 deg is outside the robot's "
+         "travel of axis VRY: [-90, 90] deg");
+}
+
 }  // namespace
 }  // namespace lama

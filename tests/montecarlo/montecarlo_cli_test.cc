@@ -224,6 +224,24 @@ TEST(MonteCarloCli, TwoLocalShardsMergeToTheSingleRun) {
   EXPECT_EQ(Read(other + "/trials.csv"), other_store);
 }
 
+// A clearance that makes a hole wider than the solid it is cut from is refused (exit 2) as the
+// scene loader refuses it, and the refused run leaves no trial store behind: the corrected run in
+// the same directory is not taken for "a different run".
+TEST(MonteCarloCli, ARefusedRunLeavesNoStore) {
+  const std::string out = Out("refused");
+  auto run = [&](const std::string& clearance) {
+    return RunLama({"montecarlo", kScenario, "--program", kForce, "--trials", "2", "--jobs", "1",
+                    "--out", out, "--vary", "clearance=fixed(" + clearance + ")"});
+  };
+  const CliResult bad = run("0.1");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("is larger than its host PIN-END-CYL"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(out + "/trials.db"));
+  const CliResult good = run("0.001");
+  EXPECT_EQ(good.exit_code, 0) << good.err;
+  EXPECT_TRUE(fs::exists(out + "/trials.csv"));
+}
+
 TEST(MonteCarloCli, StudyWithArmsAndGrid) {
   const std::string dir = Out("study");
   const std::string study = dir + "_study.yaml";
