@@ -91,6 +91,7 @@ std::string FindStrategies(const CompileOptions& opt) {
       std::cerr << e.what() << "\n";
     }
   }
+  if (!first) throw InternalError("the generated program does not pass the LLAMA checker");
   throw *first;
 }
 
