@@ -1,6 +1,7 @@
 #include "llama_runtime/predictions.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -204,6 +205,9 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
         pc.min = range[0].get<double>();
         pc.max = range[1].get<double>();
         if (pc.min > pc.max) std::swap(pc.min, pc.max);
+        if (c.contains("role") && c.at("role") != "desired" && c.at("role") != "accidental") {
+          r.Fail(cpath + ".role", "expected \"desired\" or \"accidental\"");
+        }
         pc.desired = c.contains("role") && c.at("role") == "desired";
         pc.ambiguous = r.Bool(c, cpath, "ambiguous", false);
         pc.unavoidable = r.Bool(c, cpath, "unavoidable", false);
@@ -217,6 +221,62 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
 }
 
 }  // namespace
+
+void CheckPredictionsFitProgram(const Predictions& predictions, const std::string& predictions_file,
+                                const std::string& program_text, const std::string& program_file) {
+  std::vector<std::string> lines;
+  {
+    std::size_t from = 0;
+    while (from <= program_text.size()) {
+      const std::size_t nl = std::min(program_text.find('\n', from), program_text.size());
+      lines.push_back(program_text.substr(from, nl - from));
+      from = nl + 1;
+    }
+  }
+  for (std::size_t i = 0; i < predictions.motions.size(); ++i) {
+    const PredictedMotion& m = predictions.motions[i];
+    const int line = m.source.line;
+    const std::string name =
+        "motion " + std::to_string(i + 1) + (m.step.empty() ? "" : " (" + m.step + ")");
+    if (line < 1 || line > static_cast<int>(lines.size())) {
+      throw InputError(SourceLocation{predictions_file, 0, 0},
+                       name + ": line " + std::to_string(line) + " is beyond " + program_file +
+                           " (" + std::to_string(lines.size()) +
+                           " lines): are these the predictions of another program?");
+    }
+    const std::string& text = lines[static_cast<std::size_t>(line - 1)];
+    std::string upper = text;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (upper.find("(MOVE") == std::string::npos && upper.find("(CHANGE") == std::string::npos &&
+        upper.find("(SIMULT") == std::string::npos) {
+      throw InputError(SourceLocation{predictions_file, 0, 0},
+                       name + ": line " + std::to_string(line) + " of " + program_file +
+                           " holds no motion (MOVE, CHANGE or SIMULT): '" + text +
+                           "'; are these the predictions of another program?");
+    }
+  }
+}
+
+void CheckPredictedObjects(const Predictions& predictions, const std::string& predictions_file,
+                           const std::vector<std::string>& objects) {
+  for (std::size_t i = 0; i < predictions.motions.size(); ++i) {
+    const PredictedMotion& m = predictions.motions[i];
+    for (const PredictedContact& c : m.contacts) {
+      for (const std::string& feature : {c.a, c.b}) {
+        const std::string object = feature.substr(0, feature.find('/'));
+        if (object == "*" || std::find(objects.begin(), objects.end(), object) != objects.end())
+          continue;
+        std::string known;
+        for (const std::string& o : objects) known += (known.empty() ? "" : ", ") + o;
+        throw InputError(SourceLocation{predictions_file, 0, 0},
+                         "motion " + std::to_string(i + 1) +
+                             (m.step.empty() ? "" : " (" + m.step + ")") + ": contact feature '" +
+                             feature + "' names no object of the world (" + known +
+                             ", or *); parts are named as in the scene, not by alias");
+      }
+    }
+  }
+}
 
 Predictions PredictionsFromJsonText(const std::string& text, const std::string& file) {
   json root;

@@ -74,6 +74,16 @@ struct Predictions {
 // (docs/predictions.md: "operations" with their motions, ranges in LOCAL-REF coordinates); throws
 // InputError naming the file, the line and column of the JSON text and what was expected.
 Predictions LoadPredictions(const std::string& path);
+// Checks that every predicted motion's line in `program_text` holds a motion form (MOVE, CHANGE or
+// SIMULT): predictions written for another program would otherwise be matched by line number to
+// whatever statements stand there. Throws InputError at `predictions_file`.
+void CheckPredictionsFitProgram(const Predictions& predictions, const std::string& predictions_file,
+                                const std::string& program_text, const std::string& program_file);
+// Checks that every predicted contact's features name an object of the world (`objects`: the
+// scene's part names, HAND, VISE, TABLE, FIXTURE) or "*": a misspelt part would only ever be
+// "missed". Throws InputError at `predictions_file`.
+void CheckPredictedObjects(const Predictions& predictions, const std::string& predictions_file,
+                           const std::vector<std::string>& objects);
 Predictions PredictionsFromJsonText(const std::string& text, const std::string& file);
 std::string PredictionsToJsonText(const Predictions& predictions);
 

@@ -147,7 +147,8 @@ Study LoadStudy(const std::string& path) {
       g.loc = doc.Where(kv.first);
       g.spec = FindParameter(kv.first.as<std::string>(), *s.scenario, g.loc);
       if (!kv.second.IsSequence() || kv.second.size() == 0) {
-        doc.Fail(kv.second, "grid: " + g.spec.name + ": expected a list of values");
+        doc.Fail(kv.second, "grid: " + g.spec.name + ": expected a list of values" +
+                                (kv.second.IsSequence() ? ", at least one" : ""));
       }
       for (const YAML::Node& v : kv.second) {
         const double value = yaml::GetNumber(doc, v, g.spec.name);
@@ -181,7 +182,10 @@ Study LoadStudy(const std::string& path) {
     }
   }
   if (const YAML::Node arms = yaml::Optional(root, "arms")) {
-    if (!arms.IsSequence() || arms.size() == 0) doc.Fail(arms, "arms: expected a list of arms");
+    if (!arms.IsSequence() || arms.size() == 0) {
+      doc.Fail(arms, std::string("arms: expected a list of arms") +
+                         (arms.IsSequence() ? ", at least one" : ""));
+    }
     for (const YAML::Node& a : arms) {
       yaml::CheckKeys(doc, a, "arm", {"name", "program", "predictions"});
       Arm arm;

@@ -19,6 +19,13 @@
 namespace lama {
 namespace {
 
+// "PISTON-ROD, PISTON-PIN, PISTON": the scene's part names, for messages.
+std::string PartList(const SceneModel& scene) {
+  std::string out;
+  for (const Part& p : scene.parts) out += (out.empty() ? "" : ", ") + p.name;
+  return out.empty() ? std::string("no parts") : out;
+}
+
 using physics::BodyId;
 using physics::BodyKind;
 using physics::Contact;
@@ -204,11 +211,15 @@ void SimulatedLittleRobot::BuildWorld() {
   // Parts at their true initial poses.
   for (const std::string& name : options_.missing_parts) {
     if (scene_.FindPart(ToUpper(name)) < 0)
-      throw InputError(SourceLocation{"fault", 0, 0}, "missing:" + name + ": no such part");
+      throw InputError(
+          SourceLocation{"--inject", 0, 0},
+          "missing:" + name + ": no such part (the scene has " + PartList(scene_) + ")");
   }
   for (const PartOffsetFault& f : options_.part_offsets) {
     if (scene_.FindPart(ToUpper(f.part)) < 0)
-      throw InputError(SourceLocation{"fault", 0, 0}, "offset:" + f.part + ": no such part");
+      throw InputError(
+          SourceLocation{"--inject", 0, 0},
+          "offset:" + f.part + ": no such part (the scene has " + PartList(scene_) + ")");
   }
   part_bodies_.assign(scene_.parts.size(), -1);
   initial_poses_.assign(scene_.parts.size(), RigidTransform());

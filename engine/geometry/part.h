@@ -24,11 +24,12 @@ struct Component {
   std::vector<std::string>
       aliases;  // other names the thesis uses (SMALL-END-HOLE for PIN-END-HOLE)
   Primitive primitive;
-  int parent = -1;            // index of the parent component; -1 for the root
-  RigidTransform X_parent_C;  // pose in the parent component's frame (identity for the root)
-  RigidTransform X_PC;        // pose in the part frame
-  std::string material;       // empty: the part's material
-  SourceLocation loc;         // where it is defined
+  int parent = -1;              // index of the parent component; -1 for the root
+  RigidTransform X_parent_C;    // pose in the parent component's frame (identity for the root)
+  RigidTransform X_PC;          // pose in the part frame
+  std::string material;         // empty: the part's material
+  SourceLocation material_loc;  // where `material` is written (line 0: not written)
+  SourceLocation loc;           // where it is defined
 
   bool HasName(std::string_view upper_name) const;
 };
@@ -54,6 +55,7 @@ class Part {
   std::string name;                  // upper-cased
   std::vector<std::string> aliases;  // e.g. PIN for PISTON-PIN
   std::string material;              // default material of the components
+  SourceLocation material_loc;       // where `material` is written (line 0: not written)
   std::vector<Component> components;
   SourceLocation loc;
 

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <set>
 
 #include "engine/model/loader.h"
@@ -431,6 +432,13 @@ Scenario LoadScenario(const std::string& path) {
 }
 
 AnyModel LoadAny(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  if (ext == ".llama" || ext == ".lisp" || ext == ".sexp") {
+    throw InputError(SourceLocation{path, 0, 0},
+                     "expected a scene, robot or scenario (YAML); a LLAMA program is checked by "
+                     "lama exec PROGRAM --scenario FILE, a strategy file by lama compile "
+                     "--strategies DIR");
+  }
   Document doc = yaml::LoadFile(path);
   switch (DetectKind(doc)) {
     case FileKind::kRobot:

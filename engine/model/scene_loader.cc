@@ -213,7 +213,10 @@ Component ParseComponentShape(const Document& doc, const YAML::Node& node) {
           yaml::GetPositiveLength(doc, s[i], std::string("size ") + axes[i] + " of " + c.name);
     }
   }
-  if (YAML::Node m = node["material"]) c.material = yaml::GetMaterial(doc, m, "material");
+  if (YAML::Node m = node["material"]) {
+    c.material = yaml::GetMaterial(doc, m, "material");
+    c.material_loc = doc.Where(m);
+  }
   return c;
 }
 
@@ -223,7 +226,10 @@ Part ParsePart(const Document& doc, const YAML::Node& node) {
   part.loc = doc.Where(node);
   part.name = yaml::GetName(doc, yaml::Required(doc, node, "name", "part"), "part name");
   part.aliases = GetNameList(doc, yaml::Optional(node, "aliases"), "part aliases");
-  if (YAML::Node m = node["material"]) part.material = yaml::GetMaterial(doc, m, "material");
+  if (YAML::Node m = node["material"]) {
+    part.material = yaml::GetMaterial(doc, m, "material");
+    part.material_loc = doc.Where(m);
+  }
   const YAML::Node comps = yaml::Required(doc, node, "components", "part " + part.name);
   if (!comps.IsSequence() || comps.size() == 0) {
     doc.Fail(comps, "components of " + part.name + ": expected a non-empty list");
@@ -642,9 +648,14 @@ void LoadIncludes(const Document& doc, const YAML::Node& node, SceneBuilder* b) 
     if (!std::filesystem::exists(path, ec)) {
       doc.Fail(item, "included file does not exist: " + path.string());
     }
+    if (std::filesystem::is_directory(path, ec)) {
+      doc.Fail(item, "include: " + path.string() + " is a directory, expected a YAML file");
+    }
     const std::string canonical = std::filesystem::weakly_canonical(path, ec).string();
     if (b->visiting.count(canonical) != 0) {
-      doc.Fail(item, "include cycle: " + path.string() + " includes itself");
+      doc.Fail(item, "include cycle: " + doc.path + " includes " + path.string() +
+                         ", which is already being read (it includes this file, directly or "
+                         "through others)");
     }
     if (b->depth > 16) doc.Fail(item, "includes nested more than 16 deep");
     if (!b->loaded.insert(canonical).second) continue;  // included already (like #pragma once)
@@ -709,9 +720,11 @@ void FinishScene(SceneBuilder* b) {
         }
       }
     }
-    CheckMaterial({}, s, p.material, p.loc, "part " + p.name);
+    CheckMaterial({}, s, p.material, p.material_loc.line > 0 ? p.material_loc : p.loc,
+                  "part " + p.name);
     for (const Component& c : p.components) {
-      CheckMaterial({}, s, c.material, c.loc, "component " + c.name);
+      CheckMaterial({}, s, c.material, c.material_loc.line > 0 ? c.material_loc : c.loc,
+                    "component " + c.name);
     }
   }
   for (std::size_t i = 0; i < s.parts.size(); ++i) {

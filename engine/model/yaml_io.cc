@@ -445,6 +445,14 @@ double GetLength(const Document& doc, const YAML::Node& node, std::string_view w
   std::string error;
   std::optional<double> v = ParseLengthText(node.Scalar(), doc.unit, &error);
   if (!v) doc.Fail(node, std::string(what) + ": " + error);
+  // A workcell is a few feet across: a length beyond this is a typo or a unit mix-up, and its
+  // volume would overflow the mass (a radius of 1e160 in gave "inf g").
+  constexpr double kLongest = 10000;
+  if (std::isfinite(*v) && std::abs(*v) > kLongest) {
+    doc.Fail(node, std::string(what) + ": " + node.Scalar() +
+                       " is beyond any workcell (at most 10000 in in size); check the value and "
+                       "its unit");
+  }
   return *v;
 }
 

@@ -291,6 +291,11 @@ StrategyLibrary StrategyLibrary::LoadDirectory(const std::string& dir) {
     if (e.path().extension() == ".lisp") files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    throw InputError(SourceLocation{dir, 0, 0},
+                     "the strategy library holds no .lisp file (scenarios/strategies/ is the "
+                     "shipped one)");
+  }
   StrategyLibrary lib;
   for (const std::string& f : files) lib.AddFile(f);
   lib.Validate();

@@ -128,6 +128,16 @@ TEST(CheckCliTest, MissingFileIsBadInput) {
       << r.err;
 }
 
+// A LLAMA program is not a LAMA description: check says which command reads it.
+TEST(CheckCliTest, AProgramIsPointedToExec) {
+  CliResult r = RunLama({"check", "scenarios/programs/rod_on_pin_force.llama"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("scenarios/programs/rod_on_pin_force.llama: error: expected a scene, robot "
+                       "or scenario (YAML); a LLAMA program is checked by lama exec"),
+            std::string::npos)
+      << r.err;
+}
+
 // Every file in tests/data/bad starts with "# expect: LINE:COL: message": `lama check` must exit
 // 2 and print "FILE:LINE:COL: error: message..." on stderr.
 class BadInputTest : public ::testing::TestWithParam<std::string> {};

@@ -161,11 +161,28 @@ TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
       TempFile("axis.json",
                R"({"program": "x", "motions": [{"line": 1, "col": 1, "expected": [], "contacts": [)"
                R"({"a": "A", "b": "B", "axis": "Q", "min": 0, "max": 1}]}]})");
+  // Predictions of another program: their lines hold no motion of this one.
+  const std::string other_lines = TempFile(
+      "other.json",
+      R"({"program": "x", "motions": [{"line": 3, "col": 1, "expected": [], "contacts": []}]})");
+  const std::string beyond = TempFile(
+      "beyond.json",
+      R"({"program": "x", "motions": [{"line": 999, "col": 1, "expected": [], "contacts": []}]})");
+  // A contact naming no object of the world (a part by a misspelt name) could only be missed.
+  const std::string no_object =
+      TempFile("object.json",
+               R"({"program": "x", "motions": [{"line": 4, "col": 1, "expected": [], "contacts": [)"
+               R"({"a": "NOPART/X/Y", "b": "TABLE/TOP", "axis": "X", "min": 0,)"
+               R"( "max": 1}]}]})");
   const std::vector<Case> cases = {
+      {{"--predictions", other_lines}, "motion 1: line 3 of "},
+      {{"--predictions", beyond}, "motion 1: line 999 is beyond "},
+      {{"--predictions", no_object}, "contact feature 'NOPART/X/Y' names no object of the world"},
       {{"--inject", "offset:PISTON-PIN=1,2"}, "three offsets"},
       {{"--inject", "shake:3"}, "unknown fault 'shake'"},
       {{"--inject", "grip:-1"}, "factor >= 0"},
-      {{"--inject", "offset:NO-SUCH=0,0,1"}, "NO-SUCH"},
+      {{"--inject", "offset:NO-SUCH=0,0,1"},
+       "--inject: error: offset:NO-SUCH: no such part (the scene has PISTON-ROD"},
       {{"--predictions", bad_json}, "bad.json:2:"},
       {{"--predictions", bad_axis}, "unknown axis 'Q'"},
       {{"--size", "100"}, "WIDTHxHEIGHT"},

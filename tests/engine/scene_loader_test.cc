@@ -128,6 +128,44 @@ TEST(SceneLoaderTest, LocatedErrors) {
               "is a hole");
   ExpectError("parts: [{name: A, components: [{name: X, type: cuboid, size: [1, 1, 1]}]}]\n", 1, 32,
               "has no material");
+  // A length beyond any workcell (a typo, or millimetres in an inch file) is refused at the value,
+  // before its volume overflows the mass.
+  ExpectError(h + "    components: [{name: X, type: cylinder, radius: 1e160, length: 1}]\n", 5, 52,
+              "radius of X: 1e160 is beyond any workcell (at most 10000 in in size)");
+  // An unknown material is reported where it is written.
+  ExpectError(
+      "materials: {m: {density: 1}}\nparts:\n  - name: A\n    material: n\n"
+      "    components: [{name: X, type: cuboid, size: [1, 1, 1]}]\n",
+      4, 15, "unknown material 'n' for part A");
+}
+
+// An include naming a directory, and an include cycle, are errors at the include's entry.
+TEST(SceneLoaderTest, IncludeErrorsAreLocatedAtTheEntry) {
+  const std::filesystem::path dir = std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "includes";
+  std::filesystem::create_directories(dir / "sub");
+  std::ofstream(dir / "a.yaml") << "include: [b.yaml]\n";
+  std::ofstream(dir / "b.yaml") << "materials: {m: {density: 1}}\ninclude:\n  - a.yaml\n";
+  std::ofstream(dir / "d.yaml") << "include: sub\n";
+  try {
+    LoadScene((dir / "a.yaml").string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, (dir / "b.yaml").string());
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_NE(
+        e.message().find("includes " + (dir / "a.yaml").string() + ", which is already being read"),
+        std::string::npos)
+        << e.what();
+  }
+  try {
+    LoadScene((dir / "d.yaml").string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().col, 10);
+    EXPECT_NE(e.message().find("is a directory, expected a YAML file"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SceneLoaderTest, ChamferedCylinders) {

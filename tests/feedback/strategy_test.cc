@@ -70,6 +70,22 @@ TEST(StrategyLibraryTest, AUserAddsAStrategyByWritingAFile) {
   std::filesystem::remove_all(dir);
 }
 
+// A directory without strategy files is refused naming it (the compile would otherwise fail
+// later with "unknown strategy INSERT", located nowhere).
+TEST(StrategyLibraryTest, ADirectoryWithoutStrategiesIsRefused) {
+  const std::filesystem::path dir =
+      std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "lama_strategy_empty";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  try {
+    StrategyLibrary::LoadDirectory(dir.string());
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, dir.string());
+    EXPECT_NE(e.message().find("holds no .lisp file"), std::string::npos) << e.what();
+  }
+}
+
 struct Bad {
   const char* text;
   int line, col;

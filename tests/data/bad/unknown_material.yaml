@@ -1,4 +1,4 @@
-# expect: 4:5: unknown material 'unobtainium' for part A (known: m)
+# expect: 5:15: unknown material 'unobtainium' for part A (known: m)
 materials: {m: {density: 1}}
 parts:
   - name: A
