@@ -114,6 +114,19 @@ int RunCompile(const CompileOptions& opt) {
   const llama::CheckResult check = llama::ReadAndCheck(
       result.program, opt.output, scenario.robot, llama::ParameterTable::FromRobot(scenario.robot));
   if (!check.ok()) ReportUncheckedProgram(result.program, check, opt.policy);
+  // Both files or neither: each is written whole (atomically), and both directories are checked
+  // before the first is written.
+  for (const auto& [flag, path] :
+       {std::pair<const char*, std::string>{"-o", opt.output},
+        std::pair<const char*, std::string>{"--predictions", opt.predictions}}) {
+    if (path.empty()) continue;
+    const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+      throw InputError(SourceLocation{flag, 0, 0}, "cannot write " + path + ": its directory " +
+                                                       dir.string() + " does not exist");
+    }
+  }
   WriteFileAtomically(opt.output, result.program);
   if (!opt.predictions.empty())
     WriteFileAtomically(opt.predictions, result.predictions.dump(2) + "\n");

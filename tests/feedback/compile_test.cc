@@ -366,6 +366,22 @@ TEST(FeedbackCompileTest, AStrategyThatDoesNotCheckIsReportedAtItsStep) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The program and its predictions are written both or neither: a predictions file that cannot be
+// written (its directory is missing) is refused before the program is written.
+TEST(FeedbackCompileTest, ProgramAndPredictionsAreWrittenBothOrNeither) {
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "lama_feedback_both";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string program = (dir / "p.llama").string();
+  const std::string predictions = (dir / "missing" / "p.json").string();
+  const testing::CliResult r = testing::RunLama(
+      {"compile", Src("scenarios/rod_on_pin.yaml"), "-o", program, "--predictions", predictions});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--predictions: error: cannot write " + predictions), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(program));
+}
+
 TEST(FeedbackCompileTest, AClearanceBeyondThePreReqIsInfeasible) {
   // PEG-IN-HOLE's (PRE-REQS (CLEARANCE < 0.01)): a hole 0.02 in too big.
   const std::string path = VariantScenario(
