@@ -493,13 +493,7 @@ RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
     throw InputError(d.where, d.message);
   }
   if (!req.predictions_path.empty()) {
-    std::ifstream in(req.program_path);
-    std::stringstream text;
-    text << in.rdbuf();
-    CheckPredictionsFitProgram(predictions, req.predictions_path, text.str(), req.program_path);
-    std::vector<std::string> objects = {"HAND", "VISE", "TABLE", "FIXTURE"};
-    for (const Part& p : scenario.scene.parts) objects.push_back(p.name);
-    CheckPredictedObjects(predictions, req.predictions_path, objects);
+    CheckPredictionsFit(predictions, req.predictions_path, req.program_path, scenario.scene);
   }
 
   std::unique_ptr<FrameProducer> frames;

@@ -222,17 +222,15 @@ Predictions FromCompileFormat(const json& root, const Reader& r) {
 
 }  // namespace
 
-void CheckPredictionsFitProgram(const Predictions& predictions, const std::string& predictions_file,
-                                const std::string& program_text, const std::string& program_file) {
+void CheckPredictionsFit(const Predictions& predictions, const std::string& predictions_file,
+                         const std::string& program_file, const SceneModel& scene) {
   std::vector<std::string> lines;
   {
-    std::size_t from = 0;
-    while (from <= program_text.size()) {
-      const std::size_t nl = std::min(program_text.find('\n', from), program_text.size());
-      lines.push_back(program_text.substr(from, nl - from));
-      from = nl + 1;
-    }
+    std::ifstream in(program_file);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
   }
+  std::vector<std::string> objects = {"HAND", "VISE", "TABLE", "FIXTURE"};
+  for (const Part& p : scene.parts) objects.push_back(p.name);
   for (std::size_t i = 0; i < predictions.motions.size(); ++i) {
     const PredictedMotion& m = predictions.motions[i];
     const int line = m.source.line;
@@ -254,13 +252,6 @@ void CheckPredictionsFitProgram(const Predictions& predictions, const std::strin
                            " holds no motion (MOVE, CHANGE or SIMULT): '" + text +
                            "'; are these the predictions of another program?");
     }
-  }
-}
-
-void CheckPredictedObjects(const Predictions& predictions, const std::string& predictions_file,
-                           const std::vector<std::string>& objects) {
-  for (std::size_t i = 0; i < predictions.motions.size(); ++i) {
-    const PredictedMotion& m = predictions.motions[i];
     for (const PredictedContact& c : m.contacts) {
       for (const std::string& feature : {c.a, c.b}) {
         const std::string object = feature.substr(0, feature.find('/'));
@@ -269,9 +260,8 @@ void CheckPredictedObjects(const Predictions& predictions, const std::string& pr
         std::string known;
         for (const std::string& o : objects) known += (known.empty() ? "" : ", ") + o;
         throw InputError(SourceLocation{predictions_file, 0, 0},
-                         "motion " + std::to_string(i + 1) +
-                             (m.step.empty() ? "" : " (" + m.step + ")") + ": contact feature '" +
-                             feature + "' names no object of the world (" + known +
+                         name + ": contact feature '" + feature +
+                             "' names no object of the world (" + known +
                              ", or *); parts are named as in the scene, not by alias");
       }
     }

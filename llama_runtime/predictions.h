@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/model/robot_model.h"
+#include "engine/model/scene_model.h"
 #include "robots/robot.h"
 
 namespace lama {
@@ -74,16 +75,14 @@ struct Predictions {
 // (docs/predictions.md: "operations" with their motions, ranges in LOCAL-REF coordinates); throws
 // InputError naming the file, the line and column of the JSON text and what was expected.
 Predictions LoadPredictions(const std::string& path);
-// Checks that every predicted motion's line in `program_text` holds a motion form (MOVE, CHANGE or
-// SIMULT): predictions written for another program would otherwise be matched by line number to
-// whatever statements stand there. Throws InputError at `predictions_file`.
-void CheckPredictionsFitProgram(const Predictions& predictions, const std::string& predictions_file,
-                                const std::string& program_text, const std::string& program_file);
-// Checks that every predicted contact's features name an object of the world (`objects`: the
-// scene's part names, HAND, VISE, TABLE, FIXTURE) or "*": a misspelt part would only ever be
-// "missed". Throws InputError at `predictions_file`.
-void CheckPredictedObjects(const Predictions& predictions, const std::string& predictions_file,
-                           const std::vector<std::string>& objects);
+// Checks predictions against the program they are for and the scene it runs in, before a run:
+// every predicted motion's line of `program_file` holds a motion form (MOVE, CHANGE or SIMULT) -
+// predictions written for another program would otherwise be matched by line number to whatever
+// statements stand there - and every contact's features begin with an object of the world (a
+// scene part by its name, HAND, VISE, TABLE, FIXTURE) or "*" - a misspelt part would only ever be
+// missed. Throws InputError at `predictions_file`.
+void CheckPredictionsFit(const Predictions& predictions, const std::string& predictions_file,
+                         const std::string& program_file, const SceneModel& scene);
 Predictions PredictionsFromJsonText(const std::string& text, const std::string& file);
 std::string PredictionsToJsonText(const Predictions& predictions);
 

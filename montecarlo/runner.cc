@@ -15,7 +15,6 @@
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "cli/run_pipeline.h"
@@ -188,14 +187,8 @@ void Preflight(const Study& study, ProgramSource& source, const std::string& run
       throw InputError(checked.errors.front().where, checked.errors.front().message);
     }
     if (!p.predictions_path.empty()) {
-      std::ifstream in(p.program_path);
-      std::stringstream text;
-      text << in.rdbuf();
-      const Predictions predictions = LoadPredictions(p.predictions_path);
-      CheckPredictionsFitProgram(predictions, p.predictions_path, text.str(), p.program_path);
-      std::vector<std::string> objects = {"HAND", "VISE", "TABLE", "FIXTURE"};
-      for (const Part& part : study.scenario->scene.parts) objects.push_back(part.name);
-      CheckPredictedObjects(predictions, p.predictions_path, objects);
+      CheckPredictionsFit(LoadPredictions(p.predictions_path), p.predictions_path, p.program_path,
+                          study.scenario->scene);
     }
   }
 }

@@ -19,13 +19,6 @@
 namespace lama {
 namespace {
 
-// "PISTON-ROD, PISTON-PIN, PISTON": the scene's part names, for messages.
-std::string PartList(const SceneModel& scene) {
-  std::string out;
-  for (const Part& p : scene.parts) out += (out.empty() ? "" : ", ") + p.name;
-  return out.empty() ? std::string("no parts") : out;
-}
-
 using physics::BodyId;
 using physics::BodyKind;
 using physics::Contact;
@@ -213,13 +206,13 @@ void SimulatedLittleRobot::BuildWorld() {
     if (scene_.FindPart(ToUpper(name)) < 0)
       throw InputError(
           SourceLocation{"--inject", 0, 0},
-          "missing:" + name + ": no such part (the scene has " + PartList(scene_) + ")");
+          "missing:" + name + ": no such part (the scene has " + scene_.PartNames() + ")");
   }
   for (const PartOffsetFault& f : options_.part_offsets) {
     if (scene_.FindPart(ToUpper(f.part)) < 0)
       throw InputError(
           SourceLocation{"--inject", 0, 0},
-          "offset:" + f.part + ": no such part (the scene has " + PartList(scene_) + ")");
+          "offset:" + f.part + ": no such part (the scene has " + scene_.PartNames() + ")");
   }
   part_bodies_.assign(scene_.parts.size(), -1);
   initial_poses_.assign(scene_.parts.size(), RigidTransform());

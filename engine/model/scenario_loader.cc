@@ -75,12 +75,6 @@ std::string NormalizeOperator(std::string op) {
   return op;
 }
 
-std::string PartNames(const SceneModel& scene) {
-  std::string known;
-  for (const Part& p : scene.parts) known += (known.empty() ? "" : ", ") + p.name;
-  return known.empty() ? std::string("no parts") : known;
-}
-
 // [PART] or [PART COMPONENT]: returns the component index (root for [PART]).
 std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& scene) {
   if (ref.size() == 0 || ref.size() > 2 || !ref[0].IsSymbol()) {
@@ -101,7 +95,7 @@ std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& s
                                        "[PART COMPONENT]");
     }
     throw InputError(ref[0].loc,
-                     "unknown part " + ref[0].text + " (the scene has " + PartNames(scene) + ")");
+                     "unknown part " + ref[0].text + " (the scene has " + scene.PartNames() + ")");
   }
   if (ref.size() == 1) return {part, 0};
   if (!ref[1].IsSymbol()) throw InputError(ref[1].loc, "expected a component name");

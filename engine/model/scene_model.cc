@@ -23,6 +23,12 @@ RigidTransform Vise::X_V_jaw(int side, double vg) const {
   return RigidTransform(Eigen::Vector3d(-jaw_size.x() / 2, s * (vg / 2 + jaw_size.y() / 2), 0.0));
 }
 
+std::string SceneModel::PartNames() const {
+  std::string known;
+  for (const Part& p : parts) known += (known.empty() ? "" : ", ") + p.name;
+  return known.empty() ? std::string("no parts") : known;
+}
+
 int SceneModel::FindPart(std::string_view upper_name) const {
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (parts[i].HasName(upper_name)) return static_cast<int>(i);

@@ -134,6 +134,8 @@ struct SceneModel {
 
   // Index of the part with this (upper-case) name or alias, or -1.
   int FindPart(std::string_view upper_name) const;
+  // "PISTON-ROD, PISTON-PIN, PISTON" (or "no parts"), for messages.
+  std::string PartNames() const;
   const Part& part(int index) const { return parts.at(static_cast<std::size_t>(index)); }
   const Material* FindMaterial(std::string_view name) const;
   double Density(std::string_view material) const;  // g/cm^3; throws InternalError if unknown

@@ -363,9 +363,12 @@ struct PhysicsWorld::Impl {
   // a few steps apart and were woken each time by the other: they never slept.)
   void PutRestingPartsToSleep() {
     const double reach = settings.rest_distance_in * kInch;
-    std::vector<int> group(bodies.size());
+    // Reused from step to step (this runs after every step).
+    std::vector<int>& group = rest_group;
+    std::vector<char>& rested = rest_done;
+    group.resize(bodies.size());
     for (std::size_t i = 0; i < bodies.size(); ++i) group[i] = static_cast<int>(i);
-    std::vector<char> rested(bodies.size(), 0);
+    rested.assign(bodies.size(), 0);
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       Body& b = *bodies[i];
       btRigidBody* rb = b.rb.get();
@@ -414,7 +417,8 @@ struct PhysicsWorld::Impl {
         continue;
       group[static_cast<std::size_t>(find(o0->getUserIndex()))] = find(o1->getUserIndex());
     }
-    std::vector<char> group_rested(bodies.size(), 1);
+    std::vector<char>& group_rested = rest_group_done;
+    group_rested.assign(bodies.size(), 1);
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       if (bodies[i]->kind == BodyKind::kDynamic && !rested[i])
         group_rested[static_cast<std::size_t>(find(static_cast<int>(i)))] = 0;
@@ -458,6 +462,9 @@ struct PhysicsWorld::Impl {
 
   const SceneModel& scene;
   WorldSettings settings;
+  std::vector<int> rest_group;        // PutRestingPartsToSleep's scratch: each body's island
+  std::vector<char> rest_done;        // ... whether the body has rested
+  std::vector<char> rest_group_done;  // ... whether every body of the island has
   CollisionSettings cs;
   FrictionTable friction;
   double friction_scale = 1.0;
