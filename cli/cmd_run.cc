@@ -1,4 +1,4 @@
-// lama run SCENARIO --program FILE [--predictions FILE] [--seed N] [--out DIR] [--no-noise]
+// lama run SCENARIO [--program FILE] [--predictions FILE] [--seed N] [--out DIR] [--no-noise]
 // [--frames] [--video] [--inject FAULT ...]: a regression run on the simulated Little Robot with
 // validation of the predicted contacts (issue #9). See cli/run_pipeline.h.
 //
@@ -141,15 +141,26 @@ void RegisterRun(CLI::App& app, Runner* run) {
   cmd->add_option("--param", opt->request.params, "set a parameter: NAME=VALUE; repeatable");
   cmd->add_flag("--frames", opt->request.render.frames, "write DIR/frames/frame_NNNNN.png");
   cmd->add_flag("--video", opt->request.render.video, "write DIR/video.mp4 (H.264, ffmpeg)");
-  cmd->add_option("--fps", opt->request.render.fps, "frames per simulated second (default 25)")
-      ->check(FiniteIn(0, 240, true));
-  cmd->add_option("--camera", opt->request.render.camera, "overview or closeup (default)");
-  cmd->add_option("--size", opt->size, "frame size WIDTHxHEIGHT (default 640x480)");
+  CLI::Option* fps =
+      cmd->add_option("--fps", opt->request.render.fps, "frames per simulated second (default 25)")
+          ->check(FiniteIn(0, 240, true));
+  CLI::Option* camera =
+      cmd->add_option("--camera", opt->request.render.camera, "overview or closeup (default)");
+  CLI::Option* size =
+      cmd->add_option("--size", opt->size, "frame size WIDTHxHEIGHT (default 640x480)");
   cmd->add_option("--tolerance", opt->request.contact_tolerance,
                   "in (rad) added to every predicted contact range (default 0.002)")
       ->check(FiniteIn(0, 1));
   cmd->add_flag("--json", opt->json, "print result.json instead of the table");
-  cmd->callback([run, opt] { *run = [opt] { return RunRun(*opt); }; });
+  cmd->callback([run, opt, fps, camera, size] {
+    // A frame option without frames to make would be ignored: say so rather than run without.
+    for (const CLI::Option* o : {fps, camera, size}) {
+      if (o->count() > 0 && !opt->request.render.frames && !opt->request.render.video) {
+        throw CLI::ValidationError(o->get_name(), "makes frames: give --frames or --video too");
+      }
+    }
+    *run = [opt] { return RunRun(*opt); };
+  });
 }
 
 }  // namespace lama::cli

@@ -121,7 +121,8 @@ TrialWorld MakeTrialWorld(const std::shared_ptr<const Scenario>& base,
         if (existing.part == offset->first) f = &existing;
       }
       if (f == nullptr) {
-        world.offsets.push_back(PartOffsetFault{offset->first, Eigen::Vector3d::Zero(), 0.0});
+        world.offsets.push_back(
+            PartOffsetFault{offset->first, Eigen::Vector3d::Zero(), 0.0, "--vary"});
         f = &world.offsets.back();
       }
       f->offset_T[offset->second] += v;

@@ -10,7 +10,7 @@ lama_library(lama_robot_factory SOURCES robot_factory.cc DEPS lama_kinematic_rob
 # seeded errors and noise.
 lama_library(lama_sim_robot
   SOURCES random_streams.cc sensor_noise.cc axis_profile.cc simulated_little_robot.cc
-  DEPS lama_robot lama_physics)
+  DEPS lama_robot lama_physics fmt::fmt)
 
 # The calibration experiments of `lama physics-check`, shared with the tests and the benchmark.
 lama_library(lama_physics_checks SOURCES physics_checks.cc DEPS lama_sim_robot fmt::fmt)

@@ -1,5 +1,7 @@
 #include "robots/simulated_little_robot.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -268,6 +270,7 @@ void SimulatedLittleRobot::BuildWorld() {
     if (missing) continue;
     part_bodies_[i] = world_->AddPart(index, X_TP);
   }
+  CheckOffsetPartsAreClear();
 
   // Parts placed in the fingers or the jaws are held when both touch them.
   auto touches_both = [&](BodyId holder, BodyId held, int box_a, int box_b) {
@@ -292,6 +295,42 @@ void SimulatedLittleRobot::BuildWorld() {
     if (pl->frame == PlacementFrame::kVise && vise_ >= 0 && clamped_part_ < 0 &&
         touches_both(vise_, body, kJawPlusBox, kJawMinusBox)) {
       ClampPart(static_cast<int>(i));
+    }
+  }
+}
+
+// An offset fault moves a part's true start; one that sinks it into the table, the vise, the hand
+// or another part is no world at all (the physics would throw the part out at the first step),
+// so it is refused as bad input, naming what it overlaps and how deep.
+void SimulatedLittleRobot::CheckOffsetPartsAreClear() const {
+  constexpr double kDeepest = 1e-3;  // in: well beyond resting contact, well inside any fault
+  for (const PartOffsetFault& f : options_.part_offsets) {
+    const int index = scene_.FindPart(ToUpper(f.part));
+    const physics::BodyId body = part_bodies_[static_cast<std::size_t>(index)];
+    if (body < 0) continue;  // also missing
+    const Eigen::Vector3d p_T = initial_poses_[static_cast<std::size_t>(index)].translation();
+    const Eigen::Vector3d& table = scene_.table.size;
+    if (p_T.z() < 0.0 || std::abs(p_T.x()) > table.x() / 2 || std::abs(p_T.y()) > table.y() / 2) {
+      throw InputError(
+          SourceLocation{f.option, 0, 0},
+          fmt::format("offset:{}: the offset puts {} at ({:.4g}, {:.4g}, {:.4g}) in, "
+                      "{} the table ({:g} x {:g} in, its top at z 0)",
+                      f.part, scene_.part(index).name, p_T.x(), p_T.y(), p_T.z(),
+                      p_T.z() < 0.0 ? "below the top of" : "off", table.x(), table.y()));
+    }
+    for (physics::BodyId other = 0; other < world_->body_count(); ++other) {
+      if (other == body) continue;
+      double depth = 0.0;
+      for (const Contact& c : world_->ContactsBetween(body, other)) {
+        depth = std::max(depth, -c.distance_in);
+      }
+      if (depth > kDeepest) {
+        throw InputError(
+            SourceLocation{f.option, 0, 0},
+            fmt::format("offset:{}: the offset puts {} {:.4g} in into {}: an offset "
+                        "fault must leave the part clear of everything",
+                        f.part, scene_.part(index).name, depth, world_->body_name(other)));
+      }
     }
   }
 }

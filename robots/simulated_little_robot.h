@@ -43,6 +43,7 @@ struct PartOffsetFault {
   std::string part;  // name or alias, as in the scene
   Eigen::Vector3d offset_T = Eigen::Vector3d::Zero();
   double angle_z = 0.0;
+  std::string option = "--inject";  // where it was asked for, for messages (montecarlo: --vary)
 };
 
 struct SimulationOptions {
@@ -154,7 +155,8 @@ class SimulatedLittleRobot : public Robot, public GroundTruth {
   void ReleaseGrip();
   void ClampPart(int part);
   void ReleaseClamp();
-  RigidTransform CarriagePose() const;  // X_TH of the carriage
+  RigidTransform CarriagePose() const;
+  void CheckOffsetPartsAreClear() const;  // X_TH of the carriage
 
   SceneModel scene_;
   RobotModel robot_;

@@ -110,7 +110,38 @@ std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& s
   return {part, comp};
 }
 
-void ValidateForm(const sexpr::Node& form, const SceneModel& scene, bool constraint_context) {
+// A symbol standing as an argument inside SUCH-THAT: one of the operation's arguments (OBJ1 in
+// INSERT's (FITS-IN OBJ1 OBJ2)), a direction or axis, a unit, or a part or component named
+// without brackets. Anything else (a misspelt OBJ1, a part the scene lacks) is refused here: the
+// planner reads only the constraints it knows, and would otherwise ignore it silently.
+void ValidateSymbol(const sexpr::Node& n, const SceneModel& scene,
+                    const std::vector<std::string>& arguments) {
+  static const std::set<std::string> words = {"UP",     "DOWN",    "X",        "Y",      "Z",
+                                              "INCH",   "INCHES",  "MM",       "DEGREE", "DEGREES",
+                                              "RADIAN", "RADIANS", "CLEARANCE"};
+  const std::string& t = n.text;
+  if (words.count(t) != 0) return;
+  if (std::find(arguments.begin(), arguments.end(), t) != arguments.end()) return;
+  std::string have;
+  for (const std::string& a : arguments) have += (have.empty() ? "" : ", ") + a;
+  if (t == "OBJ" || t == "OBJ1" || t == "OBJ2") {
+    throw InputError(n.loc, "this operation has no argument " + t + " (it has " + have + ")");
+  }
+  if (scene.FindPart(t) >= 0) return;
+  for (const Part& p : scene.parts) {
+    if (p.FindComponent(t) >= 0) return;
+  }
+  throw InputError(n.loc, "unknown symbol " + t + " in SUCH-THAT: expected an argument of the " +
+                              "operation (" + have +
+                              "), UP, DOWN, an axis, a unit, or an object such as [PART]");
+}
+
+void ValidateForm(const sexpr::Node& form, const SceneModel& scene, bool constraint_context,
+                  const std::vector<std::string>* arguments = nullptr) {
+  if (form.IsSymbol() && constraint_context && arguments != nullptr) {
+    ValidateSymbol(form, scene, *arguments);
+    return;
+  }
   if (!form.IsList()) return;
   if (form.bracket) {
     ResolveObjectRef(form, scene);
@@ -144,10 +175,11 @@ void ValidateForm(const sexpr::Node& form, const SceneModel& scene, bool constra
                        "unknown constraint " + head +
                            " (see docs/scenarios.md for the repertoire of thesis III.4)");
     }
-    for (std::size_t i = 1; i < form.size(); ++i) ValidateForm(form[i], scene, true);
+    for (std::size_t i = 1; i < form.size(); ++i) ValidateForm(form[i], scene, true, arguments);
     return;
   }
-  for (const sexpr::Node& item : form.items) ValidateForm(item, scene, constraint_context);
+  for (const sexpr::Node& item : form.items)
+    ValidateForm(item, scene, constraint_context, arguments);
 }
 
 // A goal is checked on the true final poses (engine/constraints/goal.h), which evaluates FITS-IN,
@@ -288,7 +320,13 @@ std::vector<AssemblyStep> ParseAssemblySteps(const std::vector<sexpr::Node>& for
       if (i >= form.size()) throw InputError(key_node.loc, "argument " + key + " has no value");
       const sexpr::Node& value = form[i++];
       if (key == "SUCH-THAT") {
-        ValidateForm(value, scene, true);
+        std::vector<std::string> arguments;
+        for (const auto* list : {&spec.required, &spec.optional}) {
+          for (const std::string& a : *list) {
+            if (a != "SUCH-THAT") arguments.push_back(a);
+          }
+        }
+        ValidateForm(value, scene, true, &arguments);
       } else if (value.IsList() && !value.bracket && value.Head() == "AND") {
         for (std::size_t k = 1; k < value.size(); ++k) {
           if (!value[k].IsList() || !value[k].bracket) {

@@ -180,12 +180,21 @@ TEST(RunCliTest, BadInputExitsTwoWithItsPlace) {
       {{"--predictions", no_object}, "contact feature 'NOPART/X/Y' names no object of the world"},
       {{"--inject", "offset:PISTON-PIN=1,2"}, "three offsets"},
       {{"--inject", "shake:3"}, "unknown fault 'shake'"},
+      // An offset that sinks a part into the table, or under or off it, is no world to run in.
+      {{"--inject", "offset:PISTON=0,0,-0.05"},
+       "--inject: error: offset:PISTON: the offset puts PISTON 0.05 in into TABLE"},
+      {{"--inject", "offset:PISTON=0,0,-5"}, "below the top of the table (12 x 12 in"},
+      {{"--inject", "offset:PISTON=20,0,0"}, ", off the table (12 x 12 in"},
       {{"--inject", "grip:-1"}, "factor >= 0"},
       {{"--inject", "offset:NO-SUCH=0,0,1"},
        "--inject: error: offset:NO-SUCH: no such part (the scene has PISTON-ROD"},
       {{"--predictions", bad_json}, "bad.json:2:"},
       {{"--predictions", bad_axis}, "unknown axis 'Q'"},
-      {{"--size", "100"}, "WIDTHxHEIGHT"},
+      {{"--frames", "--size", "100"}, "WIDTHxHEIGHT"},
+      // Frame options without frames to make would be ignored.
+      {{"--camera", "overview"}, "--camera: makes frames: give --frames or --video too"},
+      {{"--size", "320x240"}, "--size: makes frames"},
+      {{"--fps", "10"}, "--fps: makes frames"},
       // Numeric options are checked before anything runs: a rate of 1e9 frames per second
       // would write frames until the disk fills, a NaN tolerance would match everything.
       {{"--frames", "--fps", "0"}, "--fps: expected a finite number in (0, 240], got 0"},
@@ -262,7 +271,8 @@ TEST(RunCliTest, ThePistonGoesOntoThePinUnderNoise) {
 // ERROR of the compiled program, never a crash or a hang.
 TEST(RunCliTest, EveryFaultKindIsCaughtByAGeneratedCheck) {
   for (const char* fault :
-       {"offset:PISTON-PIN=0,0.03,0", "missing:PISTON-PIN", "grip:0.05", "friction:5"}) {
+       // The pin is clamped in the jaws: it can be off up or down in them, not into them.
+       {"offset:PISTON-PIN=0,0,0.03", "missing:PISTON-PIN", "grip:0.05", "friction:5"}) {
     const std::string out =
         OutDir(std::string("fault_") + std::to_string(std::hash<std::string>{}(fault)));
     CliResult r = RunLama({"run", kScenario, "--out", out, "--seed", "1", "--inject", fault});

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "engine/common/error.h"
 #include "engine/common/units.h"
@@ -415,44 +416,86 @@ TEST(ScenarioLoaderTest, PistonAssembly) {
   EXPECT_GT(s.description[1].loc.line, s.description[0].loc.line);
 }
 
+// A scenario file in the build tree, from rod_over_pin's scene and the Little Robot, with
+// `rest` after them (a description, a goal).
+Scenario LoadRodOverPinScenario(const std::string& name, const std::string& rest) {
+  const std::filesystem::path dir = std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / name;
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "s.yaml").string();
+  std::ofstream(path) << "lama: scenario\nscene: " << Source("scenes/rod_over_pin.yaml")
+                      << "\nrobot: " << Source("robots/little_robot.yaml") << "\n"
+                      << rest;
+  return LoadScenario(path);
+}
+
+// Each text, loaded, fails at (line, col) with a message holding the fragment.
+struct LoadFailure {
+  std::string text;
+  int col;
+  std::string fragment;
+};
+void ExpectLoadFailures(const std::function<Scenario(const std::string&)>& load, int line,
+                        const std::vector<LoadFailure>& failures) {
+  for (const LoadFailure& f : failures) {
+    try {
+      load(f.text);
+      ADD_FAILURE() << f.text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_EQ(e.where().col, f.col) << e.what();
+      EXPECT_NE(e.message().find(f.fragment), std::string::npos) << e.what();
+    }
+  }
+}
+
 // A goal is evaluated on the true final poses at the end of a run; what that cannot evaluate is
 // refused when the scenario is read, at the offending place.
 TEST(ScenarioLoaderTest, GoalsAreCheckedWhenRead) {
-  const std::filesystem::path dir = std::filesystem::path(LAMA_BINARY_DIR) / "tmp" / "goals";
-  std::filesystem::create_directories(dir);
-  const auto load = [&](const std::string& goal) {
-    const std::string path = (dir / "s.yaml").string();
-    std::ofstream(path) << "lama: scenario\nscene: " << Source("scenes/rod_over_pin.yaml")
-                        << "\nrobot: " << Source("robots/little_robot.yaml")
-                        << "\ndescription: '(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD SMALL-END-HOLE])'"
-                        << "\ngoal:\n  - " << goal << "\n";
-    return LoadScenario(path);
+  const auto load = [](const std::string& goal) {
+    return LoadRodOverPinScenario(
+        "goals",
+        "description: '(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD SMALL-END-HOLE])'\ngoal:\n  - " +
+            goal + "\n");
   };
   EXPECT_EQ(load("(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) 0.1 0.2)").goal.size(), 1u);
-  struct Bad {
-    std::string goal;
-    int col;
-    std::string fragment;
+  ExpectLoadFailures(
+      load, 6,
+      {
+          {"(FITS-IN OBJ1 OBJ2)", 14, "FITS-IN: expected an object reference [PART]"},
+          {"(FITS-IN [PISTON-PIN] [NO-SUCH])", 28, "unknown part NO-SUCH"},
+          {"(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) -1)", 57,
+           "PARTLY: expected a depth in inches, zero or more"},
+          {"(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) 0.3 0.2)", 61,
+           "the greatest depth is less than the least"},
+          {"(AGAINST ([PISTON-PIN] TOP) ([ROD] BOTTOM))", 5,
+           "a goal is checked on the final poses: expected FITS-IN, PARTLY, AND, OR or NOT"},
+      });
+}
+
+// A symbol inside a description's SUCH-THAT must mean something: an argument the operation has,
+// a direction, a unit, or an object of the scene. The planner reads only what it knows, so a
+// misspelt one was ignored.
+TEST(ScenarioLoaderTest, SuchThatSymbolsAreChecked) {
+  const auto load = [](const std::string& op) {
+    return LoadRodOverPinScenario("such_that", "description: '" + op + "'\n");
   };
-  for (const Bad& b : std::vector<Bad>{
-           {"(FITS-IN OBJ1 OBJ2)", 14, "FITS-IN: expected an object reference [PART]"},
-           {"(FITS-IN [PISTON-PIN] [NO-SUCH])", 28, "unknown part NO-SUCH"},
-           {"(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) -1)", 57,
-            "PARTLY: expected a depth in inches, zero or more"},
-           {"(PARTLY (FITS-IN [PISTON-PIN] [ROD SMALL-END-HOLE]) 0.3 0.2)", 61,
-            "the greatest depth is less than the least"},
-           {"(AGAINST ([PISTON-PIN] TOP) ([ROD] BOTTOM))", 5,
-            "a goal is checked on the final poses: expected FITS-IN, PARTLY, AND, OR or NOT"},
-       }) {
-    try {
-      load(b.goal);
-      ADD_FAILURE() << b.goal;
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.where().line, 6) << e.what();
-      EXPECT_EQ(e.where().col, b.col) << e.what();
-      EXPECT_NE(e.message().find(b.fragment), std::string::npos) << e.what();
-    }
-  }
+  EXPECT_NO_THROW(
+      load("(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD SMALL-END-HOLE] SUCH-THAT: (PARTLY (FITS-IN OBJ1 "
+           "OBJ2) 0.1))"));
+  EXPECT_NO_THROW(load("(GRASP OBJ: [ROD] SUCH-THAT: (FACING+ ([ROD-BAR] TOP) UP))"));
+  EXPECT_NO_THROW(load("(GRASP OBJ: [ROD] SUCH-THAT: (ABOVE ROD PISTON-PIN))"));
+  // Columns in the file: the description's text starts at column 15.
+  ExpectLoadFailures(
+      load, 4,
+      {
+          {"(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD] SUCH-THAT: (PARTLY (FITS-IN FOO OBJ2)))", 82,
+           "unknown symbol FOO in SUCH-THAT: expected an argument of the operation (OBJ1, OBJ2)"},
+          {"(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD] SUCH-THAT: (FITS-IN OBJ1 OBJ3))", 79,
+           "unknown symbol OBJ3"},
+          {"(GRASP OBJ: [ROD] SUCH-THAT: (FITS-IN OBJ1 OBJ))", 53,
+           "this operation has no argument OBJ1 (it has OBJ)"},
+          {"(GRASP OBJ: [ROD] SUCH-THAT: (FACING+ ([ROD-BAR] TOP) UPP))", 69, "unknown symbol UPP"},
+      });
 }
 
 // The hand's start and the vise's angle are the robot's axes at the start of a run: outside the
