@@ -1301,6 +1301,13 @@ CheckResult ReadAndCheck(std::string_view text, const std::string& file, const R
     r.errors.push_back({e.where(), e.message()});
     return r;
   }
+  if (forms.empty()) {
+    // An empty file, or one of comments only: almost surely the wrong file, and nothing to run.
+    CheckResult r;
+    r.errors.push_back({SourceLocation{file, 1, 1},
+                        "the program has no forms (empty, or only comments): nothing to run"});
+    return r;
+  }
   return Check(std::move(forms), file, robot, parameters);
 }
 

@@ -13,8 +13,8 @@ materials:
 friction:
   default: 0.3
   pairs:
-    # Lightly oiled metal on metal (../shared/PHYSICS_NOTES.md: lubricated steel on steel about
-    # 0.15, dry steel on aluminium 0.47-0.61).
+    # Lightly oiled metal on metal (handbook values: lubricated steel on steel about 0.15, dry
+    # steel on aluminium 0.47-0.61).
     - [steel, cast-iron, 0.15]        # pin in the piston's pin-hole
     - [steel, aluminium, 0.20]        # pin in the rod's small end (oiled)
     - [steel, steel, 0.15]

@@ -135,5 +135,18 @@ TEST(CheckerTest, ReadFileErrorsAreLocatedAtTheFile) {
   EXPECT_EQ(r.errors[0].message, "no such file");
 }
 
+// An empty program, or one of comments only, is refused: it is almost surely the wrong file, and
+// a run of it would "finish" having done nothing.
+TEST(CheckerTest, AProgramWithoutFormsIsRefused) {
+  for (const char* text : {"", "  \n", "; only a comment\n"}) {
+    const CheckResult r =
+        ReadAndCheck(text, "empty.llama", Robot(), ParameterTable::FromRobot(Robot()));
+    ASSERT_EQ(r.errors.size(), 1u) << text;
+    EXPECT_EQ(r.errors[0].where.line, 1);
+    EXPECT_NE(r.errors[0].message.find("the program has no forms"), std::string::npos);
+    EXPECT_FALSE(r.program);
+  }
+}
+
 }  // namespace
 }  // namespace lama::llama

@@ -87,7 +87,7 @@ TEST(MonteCarloCli, WritesTrialsSummaryAndReport) {
   EXPECT_EQ(rate, s["successes"].get<double>() / 8);
   EXPECT_LE(s["ci95"][0].get<double>(), rate);
   EXPECT_GE(s["ci95"][1].get<double>(), rate);
-  // The force-feedback program meets the goal nearly always (20 of 20 seeds,
+  // The force-feedback program meets the goal nearly always (19 of seeds 1..20,
   // scripts/rod_on_pin_study.sh).
   EXPECT_GE(s["successes"].get<int>(), 6) << s.dump(2);
   EXPECT_GT(s["trials_per_s"].get<double>(), 0.0);
