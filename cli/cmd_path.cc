@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
+#include <set>
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
@@ -52,6 +54,41 @@ RigidTransform ParseTo(const std::string& text, const RigidTransform& X_WP_start
 
 nlohmann::json VecJson(const Eigen::Vector3d& p) { return ToJson(p); }
 
+// How many grasps are legal at each end, and what blocks them at the destination (the robot's
+// travel, the table, another part...): the reason a destination has no grasp is usually one of
+// these, and the user should not have to guess it.
+std::string WhyNoGrasp(const std::string& part, const std::vector<pickplace::PrunedGset>& start,
+                       const std::vector<pickplace::PrunedGset>& to) {
+  const auto legal = [](const std::vector<pickplace::PrunedGset>& sets) {
+    int n = 0;
+    for (const pickplace::PrunedGset& g : sets) {
+      if (g.accessible && g.LegalArea() > 0) ++n;
+    }
+    return n;
+  };
+  std::string why = fmt::format("{} of {} grasps are legal where it is, {} at the destination",
+                                legal(start), start.size(), legal(to));
+  std::map<std::string, int> blockers;  // "ROBOT (X travel)", "TABLE": in how many gsets
+  for (const pickplace::PrunedGset& g : to) {
+    if (!g.accessible || g.LegalArea() > 0) continue;
+    std::set<std::string> mine;
+    for (const pickplace::Blocker& b : g.blocked_by) {
+      mine.insert(b.hand_piece == "reach" ? "the robot's " + b.solid
+                  : b.object == part      ? "the part's other components"
+                                          : b.object);
+    }
+    for (const std::string& m : mine) ++blockers[m];
+  }
+  if (!blockers.empty()) {
+    std::string list;
+    for (const auto& [what, n] : blockers) {
+      list += fmt::format("{}{} ({})", list.empty() ? "" : ", ", what, n);
+    }
+    why += "; there, grasps are blocked by " + list;
+  }
+  return why;
+}
+
 int RunPath(const PathCliOptions& opt) {
   int part = -1;
   const Scenario scenario = LoadPickPlaceScenario(opt.file, opt.part, &part);
@@ -68,9 +105,10 @@ int RunPath(const PathCliOptions& opt) {
   const std::optional<pickplace::GraspChoice> choice = pickplace::ChooseGrasp(both, w, X_WP);
   if (!choice) {
     std::cerr << fmt::format(
-        "lama path: no grasp of {} is legal both where it is and at the "
-        "destination\n",
-        name);
+        "lama path: no grasp of {} is legal both where it is and at the destination ({:g}, {:g}, "
+        "{:g}): {}\n",
+        name, X_WP_to.translation().x(), X_WP_to.translation().y(), X_WP_to.translation().z(),
+        WhyNoGrasp(name, pickplace::GraspSets(w, X_WP), pickplace::GraspSets(w, X_WP_to)));
     return kExitInfeasible;
   }
   pickplace::PathOptions po;

@@ -92,5 +92,22 @@ TEST(PathCli, BadInput) {
   EXPECT_EQ(blocked.exit_code, 3) << blocked.out;
 }
 
+// No grasp at a destination beyond the robot's travel: the message says so, with the counts.
+TEST(PathCli, ANoGraspMessageSaysWhatBlocksTheDestination) {
+  const CliResult far =
+      RunLama({"path", "scenarios/piston_assembly.yaml", "--part", "ROD", "--to", "20,0,1"});
+  EXPECT_EQ(far.exit_code, 3) << far.err;
+  EXPECT_NE(far.err.find("no grasp of PISTON-ROD is legal both where it is and at the "
+                         "destination (20, 0, 1): 3 of 32 grasps are legal where it is, 0 at the "
+                         "destination; there, grasps are blocked by"),
+            std::string::npos)
+      << far.err;
+  EXPECT_NE(far.err.find("the robot's X travel"), std::string::npos) << far.err;
+  const CliResult low =
+      RunLama({"path", "scenarios/piston_assembly.yaml", "--part", "ROD", "--to", "0,0,-3"});
+  EXPECT_EQ(low.exit_code, 3) << low.err;
+  EXPECT_NE(low.err.find("TABLE"), std::string::npos) << low.err;
+}
+
 }  // namespace
 }  // namespace lama::testing
