@@ -38,9 +38,99 @@ std::string NearestFeature(const Primitive& prim, const Eigen::Vector3d& p_C) {
   return p_C[best] >= 0 ? kPlus[best] : kMinus[best];
 }
 
-// The feature of solid `s` of `object` (whose part frame is X_WP, when it is a part) at p_W.
-FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int s,
-                      const RigidTransform& X_WP, int part_index, const Eigen::Vector3d& p_W) {
+// A surface of a part's solid that a contact near p may lie on: the solid's own faces, and the
+// walls of its holes (whose material faces into the hole).
+struct Surface {
+  std::string component;
+  std::string feature;
+  Eigen::Vector3d n_W;  // the material's outward normal there
+  double distance;      // of p from the surface
+};
+
+// The surfaces of `prim` (placed at X_WC) passing within `reach` of p_W; `hole`: the primitive is
+// a hole, so its material lies outside it.
+void AddSurfacesNear(const Primitive& prim, const RigidTransform& X_WC, const std::string& name,
+                     bool hole, const Eigen::Vector3d& p_W, double reach,
+                     std::vector<Surface>* out) {
+  const Eigen::Vector3d p = X_WC.inverse() * p_W;
+  const double out_of = hole ? -1.0 : 1.0;  // material normal = out_of x the primitive's own
+  const auto add = [&](const char* feature, const Eigen::Vector3d& n_C, double d) {
+    if (std::abs(d) <= reach)
+      out->push_back({name, feature, X_WC.rotation() * (out_of * n_C), std::abs(d)});
+  };
+  if (prim.is_cylindrical()) {
+    const double rho = std::hypot(p.x(), p.y());
+    const double half = 0.5 * prim.length;
+    if (rho <= prim.radius + reach) {
+      add("TOP", Eigen::Vector3d::UnitZ(), half - p.z());
+      add("BOTTOM", -Eigen::Vector3d::UnitZ(), half + p.z());
+    }
+    if (std::abs(p.z()) <= half + reach && rho > 1e-9) {
+      add("SIDE", Eigen::Vector3d(p.x() / rho, p.y() / rho, 0), prim.radius - rho);
+    }
+    return;
+  }
+  static const char* kPlus[] = {"FRONT", "LEFT", "TOP"};
+  static const char* kMinus[] = {"BACK", "RIGHT", "BOTTOM"};
+  const Eigen::Vector3d h = 0.5 * prim.size;
+  for (int k = 0; k < 3; ++k) {
+    bool within = true;  // p projects onto the face (grown by reach)
+    for (int j = 0; j < 3; ++j) {
+      if (j != k && std::abs(p[j]) > h[j] + reach) within = false;
+    }
+    if (!within) continue;
+    add(kPlus[k], Eigen::Vector3d::Unit(k), h[k] - p[k]);
+    add(kMinus[k], -Eigen::Vector3d::Unit(k), h[k] + p[k]);
+  }
+}
+
+// The surfaces of a part's solid a contact near p_W lies on, when the other body comes at it
+// along `approach_W` (unit): among the solid's faces and its holes' walls within `reach` of p_W
+// whose material faces the approach, the nearest - and with it those within kCoincident of it:
+// a flat wall made of several hole faces (a piston's cavity: a box between two cylinders, their
+// faces flush where the rod's bar meets them), which the simulator reports as one contact each,
+// and the solid's own faces along the motion that the wall ends at.
+std::vector<std::pair<std::string, std::string>> FacingSurfaces(
+    const Part& part, const Component& c, const std::vector<int>& hole_components,
+    const RigidTransform& X_WP, const Eigen::Vector3d& p_W, const Eigen::Vector3d& approach_W,
+    double reach) {
+  constexpr double kCoincident = 0.01;  // in
+  std::vector<Surface> near;
+  AddSurfacesNear(c.primitive, X_WP * c.X_PC, c.name, false, p_W, reach, &near);
+  const std::size_t own = near.size();  // the solid's own faces come first
+  for (int h : hole_components) {
+    const Component& hc = part.component(h);
+    AddSurfacesNear(hc.primitive, X_WP * hc.X_PC, hc.name, true, p_W, reach, &near);
+  }
+  double best = 1e300;
+  for (const Surface& f : near) {
+    if (f.n_W.dot(approach_W) < -0.5) best = std::min(best, f.distance);
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const Surface& f : near) {
+    if (f.n_W.dot(approach_W) < -0.5 && f.distance <= best + kCoincident)
+      out.emplace_back(f.component, f.feature);
+  }
+  // A hole's wall ends at the solid's own faces (its mouth): one of them running along the motion
+  // within the contact volume meets the wall at an edge the other body may touch (the rod's bar,
+  // crossing the cavity's mouth, on the piston's BOTTOM there).
+  if (!out.empty()) {
+    for (std::size_t i = 0; i < own; ++i) {
+      if (std::abs(near[i].n_W.dot(approach_W)) < 0.5)
+        out.emplace_back(near[i].component, near[i].feature);
+    }
+  }
+  return out;
+}
+
+// The features of solid `s` of `object` (whose part frame is X_WP, when it is a part) at p_W,
+// the other body coming at it along approach_W (unit, or zero when unknown) from within `reach`
+// of p_W: the first is where the contact is; the others are surfaces flush with it, and the
+// solid's faces its wall ends at.
+std::vector<FeatureName> FeaturesOf(const SceneModel& scene, const SpatialObject& object, int s,
+                                    const RigidTransform& X_WP, int part_index,
+                                    const Eigen::Vector3d& p_W, const Eigen::Vector3d& approach_W,
+                                    double reach) {
   const spatial::Solid& solid = object.solids[static_cast<std::size_t>(s)];
   FeatureName f;
   if (part_index >= 0 && solid.component >= 0) {
@@ -49,8 +139,10 @@ FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int 
     f.part = part.name;
     f.component = c.name;
     // A contact on the material around a hole of this component is on the hole's wall.
+    std::vector<int> hole_components;
     for (int h : solid.holes) {
       const spatial::Hole& hole = object.holes[static_cast<std::size_t>(h)];
+      hole_components.push_back(hole.component);
       const Component& hc = part.component(hole.component);
       const Eigen::Vector3d p_H = (X_WP * hc.X_PC).inverse() * p_W;
       if (hc.primitive.is_cylindrical() &&
@@ -58,11 +150,23 @@ FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int 
           std::abs(p_H.z()) < 0.5 * hc.primitive.length - 1e-3) {
         f.component = hc.name;
         f.feature = "SIDE";
-        return f;
+        return {f};
+      }
+    }
+    // Otherwise: on a solid with holes, the surface that faces the approach (the nearest face of
+    // the solid alone can be the wrong one: a contact box's centre 0.03 in into the piston's
+    // cavity wall is nearer its outer side and its bottom than the wall's radius test allows).
+    if (!hole_components.empty() && approach_W.squaredNorm() > 0.5) {
+      const auto facing = FacingSurfaces(part, c, hole_components, X_WP, p_W, approach_W, reach);
+      if (!facing.empty()) {
+        std::vector<FeatureName> out;
+        for (const auto& [component, feature] : facing)
+          out.push_back(FeatureName{part.name, component, feature});
+        return out;
       }
     }
     f.feature = NearestFeature(c.primitive, (X_WP * c.X_PC).inverse() * p_W);
-    return f;
+    return {f};
   }
   // The hand's boxes, the table, the jaws: the face of the solid's box (in W) nearest p_W.
   const std::string& label = solid.label;
@@ -79,7 +183,7 @@ FeatureName FeatureOf(const SceneModel& scene, const SpatialObject& object, int 
     f.part = "VISE";
     f.feature = "*";
   }
-  return f;
+  return {f};
 }
 
 // A perturbation of the moving object within the uncertainty range: translated by t_W and turned
@@ -248,6 +352,8 @@ std::vector<PredictedContact> History(
     const std::function<spatial::ContactHistory(const SpatialObject&)>& history,
     const std::function<Eigen::Vector3d(const spatial::ContactHistory&,
                                         const spatial::PotentialContact&)>& point_of,
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& direction_at,
+    const std::function<double(const spatial::PotentialContact&)>& reach_of,
     spatial::IntersectionStats* stats) {
   const Eigen::Vector3d p_center = pose.X_offset * sim.setup.moving().X_WC.translation();
   std::map<Key, Accumulated> acc;
@@ -276,17 +382,27 @@ std::vector<PredictedContact> History(
       const Eigen::Vector3d p_W = point_of(h, c);
       const bool held = c.moving_solid >= sim.hand_solids;
       const RigidTransform X_now = motion(t) * X;
+      // The moving object's feature by its nearest face (the strategies name the moving part's
+      // features, or wildcards, themselves); the world's by the surface that faces the motion.
       PredictedContact pc;
-      pc.moving = FeatureOf(*sim.scene, sim.moving0.Moved(X_now), c.moving_solid,
-                            X_now * sim.X_WP_held0, held ? sim.setup.held_part : -1, p_W);
+      pc.moving =
+          FeaturesOf(*sim.scene, sim.moving0.Moved(X_now), c.moving_solid, X_now * sim.X_WP_held0,
+                     held ? sim.setup.held_part : -1, p_W, Eigen::Vector3d::Zero(), 0.0)
+              .front();
+      const Eigen::Vector3d v_W = direction_at(p_W);
+      const double reach = reach_of(c);
       const SpatialObject& wo = sim.world.object(c.world.object);
       const RigidTransform X_WPw =
           wo.part >= 0 ? sim.poses.X_WP[static_cast<std::size_t>(wo.part)] : RigidTransform();
-      pc.world = FeatureOf(*sim.scene, wo, c.world.solid, X_WPw, wo.part, p_W);
-      pc.role = ContactRole::kAccidental;
-      const Key key{pc.moving.ToString(), pc.world.ToString(), c.world.object};
-      auto it = firsts.find(key);
-      if (it == firsts.end() || t < it->second.first) firsts[key] = {t, pc};
+      // Every surface flush with the one met is met with it (the simulator reports each).
+      for (const FeatureName& world :
+           FeaturesOf(*sim.scene, wo, c.world.solid, X_WPw, wo.part, p_W, v_W, reach)) {
+        pc.world = world;
+        pc.role = ContactRole::kAccidental;
+        const Key key{pc.moving.ToString(), pc.world.ToString(), c.world.object};
+        auto it = firsts.find(key);
+        if (it == firsts.end() || t < it->second.first) firsts[key] = {t, pc};
+      }
     }
     for (auto& [key, f] : firsts) {
       Accumulated& a = acc[key];
@@ -324,6 +440,11 @@ std::vector<PredictedContact> TranslationHistory(const SimWorld& sim, const Movi
       [](const spatial::ContactHistory& h, const spatial::PotentialContact& c) {
         return Eigen::Vector3d(h.X_WP * c.box_P.Center());
       },
+      [&](const Eigen::Vector3d&) { return u_W; },
+      [](const spatial::PotentialContact& c) {
+        // The contact volume's half diagonal: its centre is that far from the surfaces met.
+        return std::min(0.1, 0.5 * (c.box_P.hi - c.box_P.lo).norm());
+      },
       stats);
 }
 
@@ -347,7 +468,12 @@ std::vector<PredictedContact> RotationHistory(const SimWorld& sim, const MovingP
         return Eigen::Vector3d(h.X_WP *
                                Eigen::Vector3d(r * std::cos(th), r * std::sin(th), s.z.Center()));
       },
-      stats);
+      [&](const Eigen::Vector3d& p_W) {
+        // Turning about the vertical through the axis: the point moves along z x r.
+        const Eigen::Vector3d v = sign * Eigen::Vector3d::UnitZ().cross(p_W - p_axis_W);
+        return v.norm() > 1e-9 ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::Zero();
+      },
+      [](const spatial::PotentialContact&) { return 0.05; }, stats);
 }
 
 }  // namespace lama::feedback

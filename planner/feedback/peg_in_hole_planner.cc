@@ -1022,11 +1022,18 @@ class Planner {
       }
       for (PredictedContact& c : m.contacts) c.role = ContactRole::kDesired;  // the end stop
       m.end = stop.axis_range.hi + E;
+      // The surfaces met together (a wall of flush hole faces, and the face at its mouth).
+      std::string met;
+      for (const PredictedContact& c : m.contacts) {
+        if (c.moving.ToString() == stop.moving.ToString() &&
+            c.axis_range.lo == stop.axis_range.lo && c.axis_range.hi == stop.axis_range.hi)
+          met += (met.empty() ? "" : ", ") + c.world.ToString();
+      }
       m.explain.push_back(fmt::format(
           "the push ends when {} meets {} at x in [{}, {}], where FITS-IN holds (center in [{}, "
           "{}]): that contact is the goal; the motion may go {:.4g} past it",
-          stop.moving.ToString(), stop.world.ToString(), Num(stop.axis_range.lo),
-          Num(stop.axis_range.hi), Num(fits.lo), Num(fits.hi), E));
+          stop.moving.ToString(), met, Num(stop.axis_range.lo), Num(stop.axis_range.hi),
+          Num(fits.lo), Num(fits.hi), E));
       m.must_contact = true;
       m.expected_termination = "FORCE";
       // A stop on a part that only hangs on the fixed peg gives way before the guard's force:
@@ -1042,6 +1049,13 @@ class Planner {
               e.step->loc.ToString(), e.Label(), slides->explanation, guard, Num(m.end),
               Num(fits.lo), Num(fits.hi)));
         m.must_contact = false;
+        // Pushed ahead (the fit's friction drags it before the stop meets it, or the stop turns
+        // it as it presses), that part meets the stop later than it stands: its contacts may
+        // begin anywhere up to the push's end.
+        for (PredictedContact& c : m.contacts) {
+          if (c.role == ContactRole::kDesired)
+            c.axis_range = c.axis_range.Hull(Interval(m.end, m.end));
+        }
         // ... or, where that part holds after all (its static friction on the peg, seen once in
         // 200 piston trials: the rod stalled 0.004 in short, pressing it with 4 N), by TIME on it,
         // inside FITS-IN too; stalled before that contact can begin, it jammed.
@@ -1053,9 +1067,9 @@ class Planner {
             Num(short_of), e.Label()));
         m.explain.push_back(fmt::format(
             "{}, less than the inserting force {:.3g} N: {} may push it along, so the push ends "
-            "by position at {} (FITS-IN holds there), touching or not, or by TIME on it where it "
-            "holds; a reading short of {} (the contact's range less two resolution steps) means "
-            "it jammed",
+            "by position at {} (FITS-IN holds there), touching or not (where it touches, from "
+            "the contact's range to the end), or by TIME on it where it holds; a reading short "
+            "of {} (the contact's range less two resolution steps) means it jammed",
             slides->explanation, guard, stop.moving.ToString(), Num(m.end), Num(short_of)));
       }
     } else {

@@ -1030,5 +1030,30 @@ TEST(FeedbackPickPlaceTest, TheRodsShiftStaysClearOfTheCavity) {
   EXPECT_GE(std::abs(shift->amount), E);
 }
 
+// The rod's push ends with its bar's back on the piston's cavity wall, where the cavity's box
+// face lies flush with its two cylinders' sides: the simulator reports a contact with each, so
+// the three are predicted (before: only PISTON/BODY/BOTTOM, the face nearest the contact
+// volume's centre, which a run touches only at the mouth's edge). The piston hangs on the pin and
+// gives way, so each may begin anywhere up to the push's end.
+TEST(FeedbackPickPlaceTest, TheRodsPushEndsOnTheCavityWall) {
+  const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
+  const PlannedMotion* push = nullptr;
+  for (const OperationPlan& op : r.operations) {
+    for (const PlannedMotion& m : op.motions)
+      if (m.label == "INSERT/DO/PEG-IN-HOLE/INSERT/PUSH-INTO/PUSH") push = &m;
+  }
+  ASSERT_NE(push, nullptr);
+  std::set<std::string> walls;
+  for (const PredictedContact& c : push->contacts) {
+    EXPECT_EQ(c.role, ContactRole::kDesired);
+    EXPECT_DOUBLE_EQ(c.axis_range.hi, push->end);
+    if (c.moving.ToString() == "PISTON-ROD/BAR/BACK") walls.insert(c.world.ToString());
+  }
+  // ... and the body's BOTTOM, which the wall ends at where the bar crosses the cavity's mouth.
+  EXPECT_EQ(walls, (std::set<std::string>{"PISTON/CAVITY-BOX/FRONT", "PISTON/CAVITY-LEFT/SIDE",
+                                          "PISTON/CAVITY-RIGHT/SIDE", "PISTON/BODY/BOTTOM"}));
+  EXPECT_FALSE(push->must_contact);
+}
+
 }  // namespace
 }  // namespace lama::feedback
