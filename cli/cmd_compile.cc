@@ -102,11 +102,21 @@ int RunCompile(const CompileOptions& opt) {
   // The scenario's plan, else the Assembly Planner's from its description (issue #8).
   Scenario scenario = LoadScenario(opt.scenario);
   try {
-    scenario = CompleteThePlan(scenario, opt.scenario, "the plan of " + opt.scenario).scenario;
+    // A planned step's location is a line of the plan `lama plan` prints.
+    scenario = CompleteThePlan(scenario, opt.scenario,
+                               "the plan of `lama plan --compilable " + opt.scenario + "`")
+                   .scenario;
   } catch (const InfeasibleError&) {
     // No plan: when the description's own steps fail a strategy's prerequisite, the feedback
-    // planner names it (FITS-IN, CLEARANCE); else the Assembly Planner's reason stands.
-    if (!scenario.plan) feedback::Compile(scenario, library, policy, opt.scenario);
+    // planner names it (FITS-IN, CLEARANCE); else the Assembly Planner's reason stands - also
+    // when the description's steps are no plan the feedback planner could take at all (nothing
+    // is held at the start: that is what the Assembly Planner was asked to arrange).
+    if (!scenario.plan) {
+      try {
+        feedback::Compile(scenario, library, policy, opt.scenario);
+      } catch (const InputError&) {
+      }
+    }
     throw;
   }
   const feedback::CompileResult result = feedback::Compile(scenario, library, policy, opt.scenario);

@@ -25,6 +25,7 @@ struct PlanCliOptions {
   bool explain = false;
   bool physics = false;
   int max_nodes = 10000;
+  bool compilable = false;
 };
 
 // The operator file: as given, else operators/assembly_operators.lisp beside the scenario, else
@@ -40,6 +41,7 @@ int RunPlan(const PlanCliOptions& opt) {
   const assembly::OperatorLibrary ops = assembly::LoadOperators(FindOperators(opt));
   assembly::PlanOptions po;
   po.max_nodes = opt.max_nodes;
+  po.clamps_as_compiled = opt.compilable;
   if (opt.physics) po.settle = assembly::BulletSettle(scenario.scene);
   const assembly::PlanResult r = assembly::PlanAssembly(scenario, ops, po);
   if (opt.json) {
@@ -92,6 +94,11 @@ void RegisterPlan(CLI::App& app, Runner* run) {
                 "Bullet world (Fig 6.2) instead of the static center-of-mass test");
   cmd->add_option("--max-nodes", opt->max_nodes, "bound on the search (operator applications)")
       ->check(WholeAtLeast(1));
+  cmd->add_flag("--compilable", opt->compilable,
+                "plan as lama compile and lama run do: the vise clamps only what the feedback "
+                "planner's PLACE-IN-VISE can (a part's longest solid cylinder, lying horizontal), "
+                "so the plan compiles; without it, the thesis's vise (upright parts at -90 deg, "
+                "blocks)");
   cmd->callback([opt, run] { *run = [opt] { return RunPlan(*opt); }; });
 }
 

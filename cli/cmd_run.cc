@@ -73,14 +73,15 @@ void CompileInto(RunRequest* req, const std::string& dir) {
   const CompletePlan plan = CompleteThePlan(scenario, req->scenario_path, plan_path);
   const std::string& plan_text = plan.text;
   const Scenario& planned_scenario = plan.scenario;
+  // Written before the compilation, whose failures are located in it.
+  std::filesystem::create_directories(dir);
+  WriteFileAtomically(plan_path, plan_text);
   const StrategyLibrary library =
       StrategyLibrary::LoadDirectory(FindStrategies(req->scenario_path));
   const feedback::CompileResult compiled =
       feedback::Compile(planned_scenario, library, feedback::ErrorPolicy{}, req->scenario_path);
-  std::filesystem::create_directories(dir);
   req->program_path = (std::filesystem::path(dir) / "program.llama").string();
   req->predictions_path = (std::filesystem::path(dir) / "predictions.json").string();
-  WriteFileAtomically(plan_path, plan_text);
   req->plan_text = plan_text;
   WriteFileAtomically(req->program_path, compiled.program);
   WriteFileAtomically(req->predictions_path, compiled.predictions.dump(2) + "\n");

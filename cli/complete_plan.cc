@@ -21,9 +21,12 @@ CompletePlan CompleteThePlan(const Scenario& scenario, const std::string& scenar
   const assembly::OperatorLibrary ops =
       assembly::LoadOperators(FindBesideScenario(scenario_path, "operators/assembly_operators.lisp",
                                                  LAMA_DATA_DIR, "the assembly operator file"));
-  const assembly::PlanResult planned = assembly::PlanAssembly(scenario, ops);
+  // A plan the feedback planner can compile: the vise clamps what its PLACE-IN-VISE clamps.
+  assembly::PlanOptions options;
+  options.clamps_as_compiled = true;
+  const assembly::PlanResult planned = assembly::PlanAssembly(scenario, ops, options);
   if (!planned.feasible) throw InfeasibleError("no assembly plan exists: " + planned.reason);
-  out.text = "; planned by the Assembly Planner (lama plan " + scenario_path + ")\n" +
+  out.text = "; planned by the Assembly Planner (lama plan --compilable " + scenario_path + ")\n" +
              assembly::FormatPlan(planned);
   out.scenario.plan = ParseAssemblySteps(sexpr::ReadAll(out.text, plan_file), scenario.scene);
   return out;

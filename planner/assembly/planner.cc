@@ -369,12 +369,48 @@ class Planner {
     return std::nullopt;
   }
 
+  // Empty when the feedback planner's PLACE-IN-VISE (pick_place_steps.h, VisePose) can clamp
+  // part `p`: its longest solid cylinder, lying horizontal as the hand holds it (the vise at 0
+  // deg); else why not.
+  std::string CheckRoundStock(int p) const {
+    int round = -1;
+    const Part& part = scene_.part(p);
+    for (std::size_t c = 0; c < part.components.size(); ++c) {
+      const Primitive& prim = part.components[c].primitive;
+      if (prim.type != PrimitiveType::kCylinder) continue;
+      if (round < 0 ||
+          prim.length > part.components[static_cast<std::size_t>(round)].primitive.length)
+        round = static_cast<int>(c);
+    }
+    if (round < 0) {
+      return fmt::format(
+          "the vise clamps round stock (the feedback planner's PLACE-IN-VISE): {} has no solid "
+          "cylinder",
+          Name(p));
+    }
+    if (std::abs(AxisW(p, round).z()) >= kParallel) {
+      return fmt::format(
+          "the vise clamps a part's longest solid cylinder lying horizontal (the feedback "
+          "planner's PLACE-IN-VISE, the vise at 0 deg): {} {} stands {} deg from the horizontal",
+          Name(p), part.component(round).name,
+          Deg(std::asin(std::min(1.0, std::abs(AxisW(p, round).z())))));
+    }
+    return "";
+  }
+
   std::string CheckClampable(const State& s, const ObjRef& x) const {
     if (!scene_.vise) return "the scene has no vise";
     const AxisSpec& vg = sc_.robot.axis(Axis::kVG);
     if (!vg.present) return "the robot's vise has no jaw axis (VG)";
     std::string why;
     if (!ClampAngle(x.part, x.comp, &why)) return why;
+    // For a plan to compile (PlanOptions::clamps_as_compiled): what the feedback planner's
+    // PLACE-IN-VISE clamps. The search then tries the other options instead of a plan that would
+    // not compile.
+    if (opt_.clamps_as_compiled) {
+      const std::string round_why = CheckRoundStock(x.part);
+      if (!round_why.empty()) return round_why;
+    }
     // The part's extent along the clamp axis and across the jaws (W, start orientation; the jaws
     // close horizontally across the axis).
     const auto [lo, hi] = scene_.part(x.part).BoundingBox();

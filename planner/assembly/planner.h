@@ -41,6 +41,11 @@ struct PlanOptions {
   // it turns less than `settle_turn_limit`. Unset: the static test (center of mass below the pin).
   SettleFn settle;
   double settle_turn_limit = 0.5;  // rad
+  // When set, CLAMPABLE also asks for what the feedback planner's PLACE-IN-VISE can clamp (a
+  // part's longest solid cylinder, lying horizontal as held), so that the plan compiles: lama
+  // compile and lama run plan so. Unset (lama plan): the thesis's vise, which also takes a part
+  // standing upright at -90 deg and blocks (VI.2's first try, the piston in the vise).
+  bool clamps_as_compiled = false;
 };
 
 // One step of the plan: an operator with its arguments as the thesis writes them.

@@ -37,6 +37,29 @@ TEST(PlanCliTest, ImpossibleDescriptionExits3WithTheReason) {
   EXPECT_NE(r.err.find("the vise cannot take [BLOCK]"), std::string::npos) << r.err;
 }
 
+// lama compile and lama run plan the description as lama plan does, and say the same: no plan
+// (exit 3, the planner's reason), not a complaint about the description's own steps.
+TEST(PlanCliTest, CompileAndRunOfAnImpossibleDescriptionExit3WithThePlannersReason) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"compile", "tests/data/assembly/impossible.yaml", "-o",
+                                 std::string(LAMA_BINARY_DIR) + "/tmp/impossible.llama"},
+        std::vector<std::string>{"run", "tests/data/assembly/impossible.yaml", "--out",
+                                 std::string(LAMA_BINARY_DIR) + "/tmp/impossible_run"}}) {
+    const CliResult r = RunLama(args);
+    EXPECT_EQ(r.exit_code, 3) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find("no assembly plan exists"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the hand cannot hold [SHAFT]"), std::string::npos) << r.err;
+  }
+  // The description's step compiled on its own would fail first for want of a held part, which
+  // is what the planner was asked to arrange: that is not the reason to give.
+  const CliResult peg = RunLama({"compile", "tests/data/assembly/peg_in_block.yaml", "-o",
+                                 std::string(LAMA_BINARY_DIR) + "/tmp/peg_in_block.llama"});
+  EXPECT_EQ(peg.exit_code, 3) << peg.err;
+  EXPECT_NE(peg.err.find("no assembly plan exists"), std::string::npos) << peg.err;
+  EXPECT_NE(peg.err.find("the hand turns only about the vertical"), std::string::npos) << peg.err;
+  EXPECT_EQ(peg.err.find("the hand must hold"), std::string::npos) << peg.err;
+}
+
 TEST(PlanCliTest, MalformedOperatorFileExits2WithItsLocation) {
   const CliResult r = RunLama({"plan", "scenarios/piston_assembly.yaml", "--operators",
                                "tests/data/assembly/bad_operators.lisp"});

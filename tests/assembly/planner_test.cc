@@ -71,6 +71,25 @@ TEST(AssemblyPlannerTest, PistonDescriptionGivesFig18) {
   EXPECT_DOUBLE_EQ(r.vise_angle, 0.0);
 }
 
+// Planning for the feedback planner (lama compile, lama run): the vise takes only what its
+// PLACE-IN-VISE clamps, a part's longest solid cylinder lying horizontal. The standing piston is
+// refused at once, not after the failed second step, and the plan is Fig 1.8 still.
+TEST(AssemblyPlannerTest, PlanningForTheCompilerClampsRoundStockOnly) {
+  const Scenario sc = LoadScenario(Source("scenarios/piston_assembly.yaml"));
+  PlanOptions options;
+  options.clamps_as_compiled = true;
+  const PlanResult r = PlanAssembly(sc, Ops(), options);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(FormatPlan(r), ReadText(Source("tests/assembly/golden/piston_plan.lisp")));
+  bool refused = false, backtracked = false;
+  for (const std::string& t : r.tried) {
+    refused |= t.find("[PISTON] BODY stands 90 deg from the horizontal") != std::string::npos;
+    backtracked |= t.find("backtrack from step 1") != std::string::npos;
+  }
+  EXPECT_TRUE(refused);
+  EXPECT_FALSE(backtracked);
+}
+
 TEST(AssemblyPlannerTest, JsonHasTheSteps) {
   const Scenario sc = LoadScenario(Source("scenarios/piston_assembly.yaml"));
   const nlohmann::json j = PlanJson(PlanAssembly(sc, Ops()));

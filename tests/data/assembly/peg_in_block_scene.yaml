@@ -1,0 +1,25 @@
+# A steel peg lying on the table and an aluminium block with a vertical through hole for it
+# (0.0005 in radial clearance), standing on the table.
+lama: scene
+units: in
+include: [../../../scenes/little_robot_cell.yaml]
+parts:
+  - name: PEG
+    material: steel
+    components:
+      - {name: SHANK, type: cylinder, radius: 0.125, length: 1.0}
+  - name: BLOCK
+    material: aluminium
+    components:
+      - {name: BODY, type: cuboid, size: [1.0, 1.0, 0.75]}
+      - {name: HOLE, type: cylinder-hole, radius: 0.1255, length: 0.75, link: {to: BODY}}
+placements:
+  - part: BLOCK
+    constraints: ["(AGAINST (BLOCK BOTTOM) (TABLE TOP))"]
+    near: [0.0, 1.5, 0]
+    uncertainty: {position: 0.02, angle: 1 deg}
+  - part: PEG
+    constraints: ["(AGAINST (PEG SIDE) (TABLE TOP))"]
+    near: [0.0, -1.5, 0]
+    angles: [0, pi/2, 0]
+    uncertainty: {position: 0.02, angle: 2 deg}
