@@ -9,6 +9,7 @@
 #include "cli/output.h"
 #include "engine/common/units.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 
 namespace lama::cli {
 namespace {
@@ -104,6 +105,10 @@ void PrintRobot(const RobotModel& robot) {
 
 int RunCheck(const CheckOptions& opt) {
   AnyModel model = LoadAny(opt.file);
+  // The parts together: clear of each other and of the cell at their start.
+  if (auto* scene = std::get_if<SceneModel>(&model)) spatial::CheckPlacementsClear(*scene);
+  if (auto* scenario = std::get_if<Scenario>(&model))
+    spatial::CheckPlacementsClear(scenario->scene);
   nlohmann::json out;
   out["file"] = opt.file;
   if (auto* scene = std::get_if<SceneModel>(&model)) {

@@ -20,6 +20,7 @@
 #include "cli/output.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 #include "llama_runtime/checker.h"
 #include "planner/feedback/compiler.h"
 
@@ -100,7 +101,7 @@ int RunCompile(const CompileOptions& opt) {
   const feedback::ErrorPolicy policy =
       opt.policy.empty() ? feedback::ErrorPolicy{} : feedback::LoadErrorPolicy(opt.policy);
   // The scenario's plan, else the Assembly Planner's from its description (issue #8).
-  Scenario scenario = LoadScenario(opt.scenario);
+  Scenario scenario = spatial::LoadClearScenario(opt.scenario);
   try {
     // A planned step's location is a line of the plan `lama plan` prints.
     scenario = CompleteThePlan(scenario, opt.scenario,

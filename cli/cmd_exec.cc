@@ -18,6 +18,7 @@
 #include "engine/common/error.h"
 #include "engine/constraints/goal.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 #include "llama_runtime/checker.h"
 #include "llama_runtime/interpreter.h"
 #include "llama_runtime/trace.h"
@@ -64,7 +65,7 @@ json LocationJson(const std::string& message, const SourceLocation& where, const
 }
 
 int RunExec(const ExecOptions& opt) {
-  const Scenario scenario = LoadScenario(opt.scenario);
+  const Scenario scenario = spatial::LoadClearScenario(opt.scenario);
   llama::ParameterTable params = llama::ParameterTable::FromRobot(scenario.robot);
   for (const std::string& p : opt.params) params.SetFromAssignment(p, SourceLocation{"--param"});
   const std::optional<RobotKind> kind = RobotKindFromString(opt.robot);

@@ -21,6 +21,7 @@
 #include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 #include "montecarlo/export.h"
 #include "montecarlo/runner.h"
 #include "planner/feedback/compiler.h"
@@ -93,7 +94,7 @@ mc::Study MakeStudy(const MonteCarloCliOptions& opt) {
       throw InputError(SourceLocation{"lama montecarlo"}, "expected SCENARIO or --study FILE");
     }
     s.scenario_path = opt.scenario;
-    s.scenario = std::make_shared<const Scenario>(LoadScenario(opt.scenario));
+    s.scenario = std::make_shared<const Scenario>(spatial::LoadClearScenario(opt.scenario));
     s.name = s.scenario->name;
     s.trials = opt.trials;
   }

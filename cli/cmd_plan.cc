@@ -12,6 +12,7 @@
 #include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 #include "planner/assembly/planner.h"
 #include "planner/assembly/stability.h"
 
@@ -37,7 +38,7 @@ std::string FindOperators(const PlanCliOptions& opt) {
 }
 
 int RunPlan(const PlanCliOptions& opt) {
-  const Scenario scenario = LoadScenario(opt.scenario);
+  const Scenario scenario = spatial::LoadClearScenario(opt.scenario);
   const assembly::OperatorLibrary ops = assembly::LoadOperators(FindOperators(opt));
   assembly::PlanOptions po;
   po.max_nodes = opt.max_nodes;

@@ -19,6 +19,7 @@
 #include "cli/validators.h"
 #include "engine/common/error.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 #include "planner/feedback/compiler.h"
 
 namespace lama::cli {
@@ -65,7 +66,7 @@ std::string FindStrategies(const std::string& scenario) {
 // DIR/program.llama and DIR/predictions.json. Throws InfeasibleError (exit 3) when no program
 // exists for the plan.
 void CompileInto(RunRequest* req, const std::string& dir) {
-  const Scenario scenario = LoadScenario(req->scenario_path);
+  const Scenario scenario = spatial::LoadClearScenario(req->scenario_path);
   // DIR/plan.sexp: the scenario's complete plan (Fig 1.8) when it gives one, else the Assembly
   // Planner's from its description (lama plan; exit 3 when none exists). The program is compiled
   // from it, so its comments name plan.sexp's lines when the planner made it.

@@ -18,6 +18,7 @@
 #include "engine/common/text.h"
 #include "engine/constraints/goal.h"
 #include "engine/model/loader.h"
+#include "engine/spatial/placement_check.h"
 #include "llama_runtime/checker.h"
 #include "llama_runtime/trace.h"
 #include "renders/frame_recorder.h"
@@ -469,8 +470,9 @@ void InjectFault(const std::string& fault, SimulationOptions* options) {
 RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::shared_ptr<const Scenario> loaded =
-      req.scenario ? req.scenario
-                   : std::make_shared<const Scenario>(LoadScenario(req.scenario_path));
+      req.scenario
+          ? req.scenario
+          : std::make_shared<const Scenario>(spatial::LoadClearScenario(req.scenario_path));
   const Scenario& scenario = *loaded;
   llama::ParameterTable params = llama::ParameterTable::FromRobot(scenario.robot);
   for (const std::string& p : req.params) params.SetFromAssignment(p, SourceLocation{"--param"});

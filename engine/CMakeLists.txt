@@ -33,6 +33,7 @@ lama_library(lama_spatial
           spatial/bvh.cc spatial/world.cc spatial/intersection.cc spatial/planar_hull.cc
           spatial/cylindrical.cc spatial/swept_volume.cc spatial/interaction_volume.cc
           spatial/aligned_cover.cc spatial/findspace.cc spatial/contacts.cc
+          spatial/placement_check.cc
   DEPS lama_model fmt::fmt)
 
 # Constraints turned into position and orientation ranges (issue #5, thesis III.2-III.5).

@@ -12,6 +12,7 @@
 #include "engine/common/text.h"
 #include "engine/model/loader.h"
 #include "engine/model/yaml_io.h"
+#include "engine/spatial/placement_check.h"
 
 namespace lama::montecarlo {
 namespace {
@@ -129,7 +130,7 @@ Study LoadStudy(const std::string& path) {
       doc.Resolve(yaml::GetString(doc, yaml::Required(doc, root, "scenario", "study"), "scenario"))
           .lexically_normal()
           .string();
-  s.scenario = std::make_shared<const Scenario>(LoadScenario(s.scenario_path));
+  s.scenario = std::make_shared<const Scenario>(spatial::LoadClearScenario(s.scenario_path));
   if (const YAML::Node n = yaml::Optional(root, "seed")) {
     const double seed = yaml::GetNumber(doc, n, "seed");
     if (seed < 0 || seed != std::floor(seed) || seed > 9.0e15) {

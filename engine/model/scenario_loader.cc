@@ -76,7 +76,7 @@ std::string NormalizeOperator(std::string op) {
 }
 
 // [PART] or [PART COMPONENT]: returns the component index (root for [PART]).
-std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& scene) {
+std::pair<int, int> ResolveNamedObject(const sexpr::Node& ref, const SceneModel& scene) {
   if (ref.size() == 0 || ref.size() > 2 || !ref[0].IsSymbol()) {
     throw InputError(ref.loc, "expected an object reference [PART] or [PART COMPONENT]");
   }
@@ -108,6 +108,18 @@ std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& s
                                      scene.part(part).name + " (it has " + known + ")");
   }
   return {part, comp};
+}
+
+// ... and the part must be in the world the scenario works on: placed on the table, in the vise
+// or in the hand (a part the scene lists without a placement is not there).
+std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& scene) {
+  const std::pair<int, int> found = ResolveNamedObject(ref, scene);
+  if (scene.PlacementOf(found.first) == nullptr) {
+    throw InputError(ref.loc, scene.part(found.first).name +
+                                  " is not placed in the scene: give it a placement (on the "
+                                  "table, in the vise or in the hand) under placements:");
+  }
+  return found;
 }
 
 // A symbol standing as an argument inside SUCH-THAT: one of the operation's arguments (OBJ1 in

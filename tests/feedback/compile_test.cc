@@ -317,6 +317,13 @@ TEST(FeedbackCompileTest, MateScansWithTheApproachForceAndSlidesInSteps) {
 TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
   const std::string path =
       VariantScenario("fat_pin", {{"radius: 0.0805      # [T]", "radius: 0.0850      # [T]"}});
+  // The jaws start closed on the pin: open them to its new width, or the scene is refused.
+  const std::string scene =
+      (fs::path(path).parent_path().parent_path() / "scenes" / "rod_over_pin.yaml").string();
+  std::string text = ReadFile(scene);
+  const std::size_t at = text.find("opening: 0.161");
+  ASSERT_NE(at, std::string::npos);
+  WriteFile(scene, text.replace(at, 14, "opening: 0.170"));
   try {
     CompileFile(path);
     FAIL() << "expected InfeasibleError";
