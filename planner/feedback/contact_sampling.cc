@@ -130,7 +130,8 @@ std::vector<std::pair<std::string, std::string>> FacingSurfaces(
 std::vector<FeatureName> FeaturesOf(const SceneModel& scene, const SpatialObject& object, int s,
                                     const RigidTransform& X_WP, int part_index,
                                     const Eigen::Vector3d& p_W, const Eigen::Vector3d& approach_W,
-                                    double reach) {
+                                    double reach,
+                                    const Eigen::Matrix3d& R_WB = Eigen::Matrix3d::Identity()) {
   const spatial::Solid& solid = object.solids[static_cast<std::size_t>(s)];
   FeatureName f;
   if (part_index >= 0 && solid.component >= 0) {
@@ -168,14 +169,24 @@ std::vector<FeatureName> FeaturesOf(const SceneModel& scene, const SpatialObject
     f.feature = NearestFeature(c.primitive, (X_WP * c.X_PC).inverse() * p_W);
     return {f};
   }
-  // The hand's boxes, the table, the jaws: the face of the solid's box (in W) nearest p_W.
+  // The hand's boxes, the table, the jaws: the face of the solid's box nearest p_W, in the box's
+  // own axes R_WB (the hand's, turned about z with it: the simulator names FINGER+'s faces so).
   const std::string& label = solid.label;
   const std::size_t sp = label.find(' ');
   f.part = sp == std::string::npos ? object.name : label.substr(0, sp);
   f.component = sp == std::string::npos ? label : label.substr(sp + 1);
-  const spatial::Box3& b = solid.aabb_W;
-  Primitive box = Primitive::Cuboid(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y(), b.hi.z() - b.lo.z());
-  f.feature = NearestFeature(box, p_W - 0.5 * (b.lo + b.hi));
+  Eigen::Vector3d lo = R_WB.transpose() * solid.aabb_W.lo, hi = R_WB.transpose() * solid.aabb_W.hi;
+  if (!solid.poly_W.vertices().empty()) {
+    lo = Eigen::Vector3d::Constant(1e300);
+    hi = Eigen::Vector3d::Constant(-1e300);
+    for (const Eigen::Vector3d& v : solid.poly_W.vertices()) {
+      lo = lo.cwiseMin(R_WB.transpose() * v);
+      hi = hi.cwiseMax(R_WB.transpose() * v);
+    }
+  }
+  Primitive box = Primitive::Cuboid(std::abs(hi.x() - lo.x()), std::abs(hi.y() - lo.y()),
+                                    std::abs(hi.z() - lo.z()));
+  f.feature = NearestFeature(box, R_WB.transpose() * p_W - 0.5 * (lo + hi));
   // The vise's blocks as the simulator names them (VISE/JAW+/...); they turn with the vise, so
   // the face of their box aligned with W is not their own face: any face matches.
   if (f.part.rfind("VISE-", 0) == 0) {
@@ -385,10 +396,10 @@ std::vector<PredictedContact> History(
       // The moving object's feature by its nearest face (the strategies name the moving part's
       // features, or wildcards, themselves); the world's by the surface that faces the motion.
       PredictedContact pc;
-      pc.moving =
-          FeaturesOf(*sim.scene, sim.moving0.Moved(X_now), c.moving_solid, X_now * sim.X_WP_held0,
-                     held ? sim.setup.held_part : -1, p_W, Eigen::Vector3d::Zero(), 0.0)
-              .front();
+      pc.moving = FeaturesOf(*sim.scene, sim.moving0.Moved(X_now), c.moving_solid,
+                             X_now * sim.X_WP_held0, held ? sim.setup.held_part : -1, p_W,
+                             Eigen::Vector3d::Zero(), 0.0, (X_now * sim.setup.X_WH).rotation())
+                      .front();
       const Eigen::Vector3d v_W = direction_at(p_W);
       const double reach = reach_of(c);
       const SpatialObject& wo = sim.world.object(c.world.object);

@@ -1037,6 +1037,22 @@ TEST(FeedbackPickPlaceTest, TheRodsShiftStaysClearOfTheCavity) {
   EXPECT_GE(std::abs(shift->amount), E);
 }
 
+// The hand's boxes are named in the hand's own axes, as the simulator names them: holding the
+// plate turned 90 degrees, the fingers meet the jaws' front with their LEFT faces (predicted as
+// their BACK before, from the box's faces in W, and never matched).
+TEST(FeedbackPickPlaceTest, TheFingersFacesAreNamedInTheHandsAxes) {
+  const CompileResult r = CompileFile(Src("tests/data/feedback/peg_in_plate.yaml"));
+  std::set<std::string> fingers;
+  for (const OperationPlan& op : r.operations) {
+    for (const PlannedMotion& m : op.motions) {
+      for (const PredictedContact& c : m.contacts) {
+        if (c.moving.part == "HAND" && c.world.part == "VISE") fingers.insert(c.moving.ToString());
+      }
+    }
+  }
+  EXPECT_EQ(fingers, (std::set<std::string>{"HAND/FINGER+/LEFT", "HAND/FINGER-/LEFT"}));
+}
+
 // The rod's push ends with its bar's back on the piston's cavity wall, where the cavity's box
 // face lies flush with its two cylinders' sides: the simulator reports a contact with each, so
 // the three are predicted (before: only PISTON/BODY/BOTTOM, the face nearest the contact
