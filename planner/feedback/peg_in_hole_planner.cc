@@ -868,10 +868,18 @@ class Planner {
   }
 
   // (PARTLY (FITS-IN OBJ1 OBJ2) DEPTH) in the plan step's SUCH-THAT: the depth (in) the peg goes
-  // into the hole (thesis Fig 1.8's 0.25), or nothing.
+  // into the hole (thesis Fig 1.8's 0.25), or nothing. A PARTLY without a depth, or with one
+  // that is not a positive number, is bad input at its place in the plan (the Assembly Planner
+  // gives every PARTLY of a description its depth).
   std::optional<double> PartlyDepth() const {
+    const sexpr::Node* n = PartlyDepthNode();
+    if (n == nullptr) return std::nullopt;
+    return n->number;
+  }
+
+  const sexpr::Node* PartlyDepthNode() const {
     const sexpr::Node* st = step_.Arg("SUCH-THAT");
-    if (st == nullptr) return std::nullopt;
+    if (st == nullptr) return nullptr;
     std::vector<const sexpr::Node*> forms;
     if (st->Head() == "AND") {
       for (std::size_t i = 1; i < st->size(); ++i) forms.push_back(&(*st)[i]);
@@ -881,15 +889,15 @@ class Planner {
     for (const sexpr::Node* f : forms) {
       if (f->Head() != "PARTLY" || f->size() < 2) continue;
       if (f->size() < 3)
-        throw InfeasibleError(fmt::format(
-            "{}: {} gives no depth: the feedback planner needs (PARTLY (FITS-IN ...) DEPTH), "
-            "DEPTH in inches",
-            f->loc.ToString(), f->ToString()));
+        throw InputError(f->loc,
+                         fmt::format("{} gives no depth: the feedback planner needs (PARTLY "
+                                     "(FITS-IN ...) DEPTH), DEPTH in inches",
+                                     f->ToString()));
       if (!(*f)[2].IsNumber() || (*f)[2].number <= 0)
         throw InputError((*f)[2].loc, "PARTLY: expected a positive depth in inches");
-      return (*f)[2].number;
+      return &(*f)[2];
     }
-    return std::nullopt;
+    return nullptr;
   }
 
   // A partial insertion: the push goes until the moving cylinder's leading mouth is `depth` past
@@ -899,10 +907,11 @@ class Planner {
     PlannedMotion& m = *mp;
     const double overlap_max = std::min(Fixed().length, Moving().length);
     if (depth > overlap_max)
-      throw InfeasibleError(fmt::format(
-          "{}: (PARTLY ... {:.4g}) cannot hold: [{} {}] is {:.4g} in long and [{} {}] {:.4g} in",
-          e.step->loc.ToString(), depth, Fixed().part_name, Fixed().component_name, Fixed().length,
-          Moving().part_name, Moving().component_name, Moving().length));
+      throw InputError(PartlyDepthNode()->loc,
+                       fmt::format("(PARTLY ... {:.4g}) cannot hold: [{} {}] is {:.4g} in long and "
+                                   "[{} {}] {:.4g} in",
+                                   depth, Fixed().part_name, Fixed().component_name, Fixed().length,
+                                   Moving().part_name, Moving().component_name, Moving().length));
     const double E = mated_ ? scenario_.robot.axis(Axis::kX).accuracy : Lateral();
     const double x_end = depth - half;
     for (PredictedContact& c : all) c.axis_range = c.axis_range.Dilated(E - sim_.sampling.lateral);

@@ -799,11 +799,26 @@ TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "(PARTLY (FITS-IN OBJ1 OBJ2))");
   WriteFile(path, text);
+  // Bad input at the PARTLY (exit 2), not an infeasible plan.
   try {
     CompileFile(path);
     FAIL() << "compiled";
-  } catch (const InfeasibleError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("gives no depth"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where().file, path);
+  }
+  // ... and so is a depth beyond the fit, at the depth.
+  const std::string deep = VariantScenario("partly_too_deep", {}, "piston_on_pin.yaml");
+  text = ReadFile(deep);
+  text.replace(text.find(from), from.size(), "(PARTLY (FITS-IN OBJ1 OBJ2) 1.5)");
+  WriteFile(deep, text);
+  try {
+    CompileFile(deep);
+    FAIL() << "compiled";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(PARTLY ... 1.5) cannot hold"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.where().file, deep);
   }
 }
 
