@@ -344,8 +344,12 @@ class Planner {
     const double max_entry = std::acos(std::min(1.0, Fixed().radius / Moving().radius));
     m.explain.push_back(fmt::format(
         "turn {} rad as the strategy says (ALMOST ALIGNED- within it); the steepest tilt at which "
-        "the peg can still enter the hole is acos({:.4g}/{:.4g}) = {:.4g} rad",
-        Num(angle), std::min(Fixed().radius, Moving().radius), Moving().radius, max_entry));
+        "the peg can still enter the hole is acos({:.4g}/{:.4g}) = {:.4g} rad: {}",
+        Num(angle), std::min(Fixed().radius, Moving().radius), Moving().radius, max_entry,
+        std::abs(angle) > max_entry
+            ? "the turn is beyond it, so the tilted peg cannot go into the hole: its tip meets "
+              "the rim"
+            : "the turn is within it, so the tilted peg's tip can go into the mouth"));
     m.explain.push_back(
         m.contacts.empty()
             ? fmt::format("contact history: nothing can be touched over the turn from any pose of "
