@@ -1,5 +1,6 @@
 #include "engine/model/yaml_io.h"
 
+#include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <cctype>
@@ -507,8 +508,20 @@ Eigen::Vector3d GetLengthVector(const Document& doc, const YAML::Node& node,
   return GetVector(doc, node, what, GetLength);
 }
 
+// A pose's angle beyond a full turn is almost surely degrees written without `deg` (90 is 5157
+// degrees): refused at the value, saying how to write degrees.
+static double GetPoseAngle(const Document& doc, const YAML::Node& node, std::string_view what) {
+  const double a = GetAngle(doc, node, what);
+  if (std::abs(a) > 2 * kPi + 1e-9) {
+    doc.Fail(node, fmt::format("{}: {} is more than a full turn ({:.5g} deg: a number without a "
+                               "unit is radians); for degrees write '{} deg'",
+                               what, node.Scalar(), a * 180 / kPi, node.Scalar()));
+  }
+  return a;
+}
+
 Eigen::Vector3d GetAngleVector(const Document& doc, const YAML::Node& node, std::string_view what) {
-  return GetVector(doc, node, what, GetAngle);
+  return GetVector(doc, node, what, GetPoseAngle);
 }
 
 std::pair<double, double> GetLengthRange(const Document& doc, const YAML::Node& node,
