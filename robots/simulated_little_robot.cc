@@ -308,15 +308,11 @@ void SimulatedLittleRobot::CheckOffsetPartsAreClear() const {
     const int index = scene_.FindPart(ToUpper(f.part));
     const physics::BodyId body = part_bodies_[static_cast<std::size_t>(index)];
     if (body < 0) continue;  // also missing
-    const Eigen::Vector3d p_T = initial_poses_[static_cast<std::size_t>(index)].translation();
-    const Eigen::Vector3d& table = scene_.table.size;
-    if (p_T.z() < 0.0 || std::abs(p_T.x()) > table.x() / 2 || std::abs(p_T.y()) > table.y() / 2) {
-      throw InputError(
-          SourceLocation{f.option, 0, 0},
-          fmt::format("offset:{}: the offset puts {} at ({:.4g}, {:.4g}, {:.4g}) in, "
-                      "{} the table ({:g} x {:g} in, its top at z 0)",
-                      f.part, scene_.part(index).name, p_T.x(), p_T.y(), p_T.z(),
-                      p_T.z() < 0.0 ? "below the top of" : "off", table.x(), table.y()));
+    const std::string off = scene_.table.WhereOff(
+        scene_.part(index).name, initial_poses_[static_cast<std::size_t>(index)].translation());
+    if (!off.empty()) {
+      throw InputError(SourceLocation{f.option, 0, 0},
+                       "offset:" + f.part + ": with the offset " + off);
     }
     for (physics::BodyId other = 0; other < world_->body_count(); ++other) {
       if (other == body) continue;

@@ -1,8 +1,18 @@
 #include "engine/model/scene_model.h"
 
+#include <fmt/format.h>
+
 #include "engine/common/error.h"
 
 namespace lama {
+
+std::string Table::WhereOff(const std::string& part, const Eigen::Vector3d& p) const {
+  if (p.z() >= 0.0 && std::abs(p.x()) <= size.x() / 2 && std::abs(p.y()) <= size.y() / 2) return "";
+  return fmt::format(
+      "{} starts at ({:.4g}, {:.4g}, {:.4g}) in, {} the table ({:g} x {:g} in, its top "
+      "at z 0)",
+      part, p.x(), p.y(), p.z(), p.z() < 0.0 ? "below the top of" : "off", size.x(), size.y());
+}
 
 std::string_view ToString(PlacementFrame frame) {
   switch (frame) {

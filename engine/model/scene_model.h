@@ -41,6 +41,9 @@ struct Table {
   std::string material;
   // X_TB: the table's box center in T.
   RigidTransform X_T_box() const { return RigidTransform(Eigen::Vector3d(0, 0, -size.z() / 2)); }
+  // Empty when a part with its origin at p_T starts over the table and above its top; else what
+  // is wrong, as "PART starts at (x, y, z) in, off the table (...)".
+  std::string WhereOff(const std::string& part, const Eigen::Vector3d& p_T) const;
 };
 
 // The vise: two jaws rotating together about V's y axis (axis vry) and closing along V's y

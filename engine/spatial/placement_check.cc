@@ -14,19 +14,14 @@ namespace lama::spatial {
 void CheckPlacementsClear(const SceneModel& scene) {
   const ScenePoses poses = NominalScenePoses(scene);
   const SpatialWorld world = BuildSceneWorld(scene, poses);
-  const Eigen::Vector3d& table = scene.table.size;
+  const Table& table = scene.table;
   for (const Placement& pl : scene.placements) {
     const int object = world.FindPart(pl.part);
     if (object < 0) continue;
     const std::string& name = scene.part(pl.part).name;
-    const Eigen::Vector3d p = poses.X_WP[static_cast<std::size_t>(pl.part)].translation();
-    if (p.z() < 0.0 || std::abs(p.x()) > table.x() / 2 || std::abs(p.y()) > table.y() / 2) {
-      throw InputError(
-          pl.loc, fmt::format("{} starts at ({:.4g}, {:.4g}, {:.4g}) in, {} the table ({:g} x {:g} "
-                              "in, its top at z 0)",
-                              name, p.x(), p.y(), p.z(), p.z() < 0.0 ? "below the top of" : "off",
-                              table.x(), table.y()));
-    }
+    const std::string off =
+        table.WhereOff(name, poses.X_WP[static_cast<std::size_t>(pl.part)].translation());
+    if (!off.empty()) throw InputError(pl.loc, off);
     IntersectOptions options;
     options.ignore_objects = {object};
     const IntersectionReport report = Intersect(world, world.object(object), {}, options);
