@@ -123,14 +123,15 @@ std::pair<int, int> ResolveObjectRef(const sexpr::Node& ref, const SceneModel& s
 }
 
 // A symbol standing as an argument inside SUCH-THAT: one of the operation's arguments (OBJ1 in
-// INSERT's (FITS-IN OBJ1 OBJ2)), a direction or axis, a unit, or a part or component named
-// without brackets. Anything else (a misspelt OBJ1, a part the scene lacks) is refused here: the
-// planner reads only the constraints it knows, and would otherwise ignore it silently.
+// INSERT's (FITS-IN OBJ1 OBJ2)), a direction or axis, a unit, a comparison ((CLEARANCE < 0.01)),
+// or a part or component named without brackets. Anything else (a misspelt OBJ1, a part the scene
+// lacks) is refused here: the planner reads only the constraints it knows, and would otherwise
+// ignore it silently.
 void ValidateSymbol(const sexpr::Node& n, const SceneModel& scene,
                     const std::vector<std::string>& arguments) {
-  static const std::set<std::string> words = {"UP",     "DOWN",    "X",        "Y",      "Z",
-                                              "INCH",   "INCHES",  "MM",       "DEGREE", "DEGREES",
-                                              "RADIAN", "RADIANS", "CLEARANCE"};
+  static const std::set<std::string> words = {
+      "UP",      "DOWN",   "X",       "Y",         "Z", "INCH", "INCHES", "MM", "DEGREE",
+      "DEGREES", "RADIAN", "RADIANS", "CLEARANCE", "<", ">",    "<=",     ">=", "="};
   const std::string& t = n.text;
   if (words.count(t) != 0) return;
   if (std::find(arguments.begin(), arguments.end(), t) != arguments.end()) return;

@@ -484,6 +484,8 @@ TEST(ScenarioLoaderTest, SuchThatSymbolsAreChecked) {
            "OBJ2) 0.1))"));
   EXPECT_NO_THROW(load("(GRASP OBJ: [ROD] SUCH-THAT: (FACING+ ([ROD-BAR] TOP) UP))"));
   EXPECT_NO_THROW(load("(GRASP OBJ: [ROD] SUCH-THAT: (ABOVE ROD PISTON-PIN))"));
+  EXPECT_NO_THROW(
+      load("(INSERT OBJ1: [PISTON-PIN] OBJ2: [ROD SMALL-END-HOLE] SUCH-THAT: (CLEARANCE < 0.01))"));
   // Columns in the file: the description's text starts at column 15.
   ExpectLoadFailures(
       load, 4,
