@@ -793,33 +793,27 @@ TEST(FeedbackPickPlaceTest, TheClampedPinIsKnownAlongItsAxisByTheGraspOnItsEnds)
 }
 
 TEST(FeedbackPickPlaceTest, PartlyWithoutADepthIsRefused) {
-  const std::string path = VariantScenario("partly_no_depth", {}, "piston_on_pin.yaml");
-  std::string text = ReadFile(path);
   const std::string from = "(PARTLY (FITS-IN OBJ1 OBJ2) 0.25)";
-  ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), "(PARTLY (FITS-IN OBJ1 OBJ2))");
-  WriteFile(path, text);
-  // Bad input at the PARTLY (exit 2), not an infeasible plan.
-  try {
-    CompileFile(path);
-    FAIL() << "compiled";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("gives no depth"), std::string::npos) << e.what();
-    EXPECT_EQ(e.where().file, path);
-  }
+  // The piston-on-pin plan with its PARTLY written `to`: bad input at its place in the plan
+  // (exit 2), not an infeasible plan, with a message holding `fragment`.
+  const auto refused = [&](const std::string& name, const std::string& to,
+                           const std::string& fragment) {
+    const std::string path = VariantScenario(name, {}, "piston_on_pin.yaml");
+    std::string text = ReadFile(path);
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+    WriteFile(path, text);
+    try {
+      CompileFile(path);
+      FAIL() << "compiled: " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_EQ(e.where().file, path);
+    }
+  };
+  refused("partly_no_depth", "(PARTLY (FITS-IN OBJ1 OBJ2))", "gives no depth");
   // ... and so is a depth beyond the fit, at the depth.
-  const std::string deep = VariantScenario("partly_too_deep", {}, "piston_on_pin.yaml");
-  text = ReadFile(deep);
-  text.replace(text.find(from), from.size(), "(PARTLY (FITS-IN OBJ1 OBJ2) 1.5)");
-  WriteFile(deep, text);
-  try {
-    CompileFile(deep);
-    FAIL() << "compiled";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("(PARTLY ... 1.5) cannot hold"), std::string::npos)
-        << e.what();
-    EXPECT_EQ(e.where().file, deep);
-  }
+  refused("partly_too_deep", "(PARTLY (FITS-IN OBJ1 OBJ2) 1.5)", "(PARTLY ... 1.5) cannot hold");
 }
 
 // The compiled program runs on the simulated robot without noise: the pin is picked up, clamped,
