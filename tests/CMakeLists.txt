@@ -68,6 +68,7 @@ lama_test(spatial_test LABEL spatial
   SOURCES spatial/convex_polyhedron_test.cc spatial/interval_test.cc spatial/box_set_test.cc
           spatial/intersection_test.cc spatial/swept_volume_test.cc
           spatial/interaction_volume_test.cc spatial/findspace_test.cc spatial/contacts_test.cc
+          spatial/placement_check_test.cc
   DEPS lama_spatial)
 
 # Constraint ranges (issue #5): the solver, and `lama where` end to end.

@@ -10,6 +10,34 @@
 #include "engine/spatial/world.h"
 
 namespace lama::spatial {
+namespace {
+
+// Whether `part`, lowered by `drop` (in), shares more than kOverlapVolume with the rest of the
+// world: what it would rest on, were it let go there.
+bool MeetsSomethingLowered(const SpatialWorld& world, int object, double drop) {
+  IntersectOptions options;
+  options.ignore_objects = {object};
+  const SpatialObject lowered =
+      world.object(object).Moved(RigidTransform(Eigen::Vector3d(0, 0, -drop)));
+  for (const IntersectionVolume& v : Intersect(world, lowered, {}, options).volumes) {
+    if (v.volume > kOverlapVolume) return true;
+  }
+  return false;
+}
+
+// How far (in) `object` falls before it meets something: bisection between `drop` (too little)
+// and the height of its lowest point over the table's top (enough: it would be in the table).
+double FallHeight(const SpatialWorld& world, int object, double drop) {
+  double lo = drop;
+  double hi = world.object(object).Bounds().lo.z() + drop;
+  for (int i = 0; i < 30 && hi - lo > 1e-5; ++i) {
+    const double mid = (lo + hi) / 2;
+    (MeetsSomethingLowered(world, object, mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+}  // namespace
 
 void CheckPlacementsClear(const SceneModel& scene) {
   const ScenePoses poses = NominalScenePoses(scene);
@@ -38,6 +66,17 @@ void CheckPlacementsClear(const SceneModel& scene) {
                                    "must start clear of each other, the table, the vise and the "
                                    "fixtures",
                                    name, v.world_label, v.query_label, v.volume, hint));
+    }
+    // Held by the vise's jaws or the fingers, a part needs nothing under it; else it must rest on
+    // something (the table, a fixture, the vise, another part): the physics would drop it.
+    if (pl.frame != PlacementFrame::kTable) continue;
+    if (!MeetsSomethingLowered(world, object, kRestTolerance)) {
+      throw InputError(
+          pl.loc,
+          fmt::format("{} starts in the air: it falls {:.3g} in before it meets anything; rest "
+                      "it on the table, a fixture or another part (to within {:g} in), or hold "
+                      "it in the vise or the hand",
+                      name, FallHeight(world, object, kRestTolerance), kRestTolerance));
     }
   }
 }
