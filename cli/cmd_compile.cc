@@ -12,6 +12,8 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "cli/complete_plan.h"
@@ -100,6 +102,21 @@ int RunCompile(const CompileOptions& opt) {
   const lama::StrategyLibrary library = lama::StrategyLibrary::LoadDirectory(FindStrategies(opt));
   const feedback::ErrorPolicy policy =
       opt.policy.empty() ? feedback::ErrorPolicy{} : feedback::LoadErrorPolicy(opt.policy);
+  // With --explain, a compilation that fails still shows why the numbers up to the failure were
+  // chosen (the failing INSERT's own motions included).
+  const auto compile = [&](const Scenario& s) {
+    std::vector<std::string> explained;
+    try {
+      return feedback::Compile(s, library, policy, opt.scenario,
+                               opt.explain ? &explained : nullptr);
+    } catch (const InfeasibleError&) {
+      if (opt.explain) {
+        std::cout << "why each number was chosen, up to the failure:\n";
+        for (const std::string& e : explained) std::cout << "  " << e << "\n";
+      }
+      throw;
+    }
+  };
   // The scenario's plan, else the Assembly Planner's from its description (issue #8).
   Scenario scenario = spatial::LoadClearScenario(opt.scenario);
   try {
@@ -114,13 +131,13 @@ int RunCompile(const CompileOptions& opt) {
     // is held at the start: that is what the Assembly Planner was asked to arrange).
     if (!scenario.plan) {
       try {
-        feedback::Compile(scenario, library, policy, opt.scenario);
+        compile(scenario);
       } catch (const InputError&) {
       }
     }
     throw;
   }
-  const feedback::CompileResult result = feedback::Compile(scenario, library, policy, opt.scenario);
+  const feedback::CompileResult result = compile(scenario);
   // The generated program must pass the checker before it is written (issue #4).
   const llama::CheckResult check = llama::ReadAndCheck(
       result.program, opt.output, scenario.robot, llama::ParameterTable::FromRobot(scenario.robot));

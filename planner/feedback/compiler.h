@@ -26,8 +26,11 @@ struct CompileResult {
 // PLACE-IN-VISE and REMOVE-FROM-VISE with their grasps and paths (issue #6), INSERT by the
 // strategies.
 // `scenario_name` is how the scenario is named in the program's comments and the predictions.
+// When it throws, `explain_so_far` (if given) holds the explanations of the motions planned
+// before the failure, the failing INSERT's own included (`lama compile --explain`).
 CompileResult Compile(const Scenario& scenario, const StrategyLibrary& library,
-                      const ErrorPolicy& policy, const std::string& scenario_name);
+                      const ErrorPolicy& policy, const std::string& scenario_name,
+                      std::vector<std::string>* explain_so_far = nullptr);
 
 // The LLAMA text of one planned motion (its comments, the motion, its COND); `line` is the
 // program's line count so far and is advanced; the motion's first code line is stored in

@@ -1141,10 +1141,21 @@ class Planner {
 
 OperationPlan PlanPegInHole(const Scenario& scenario, const StrategyLibrary& library,
                             const AssemblyStep& step, const std::string& strategy,
-                            const ErrorPolicy& policy) {
+                            const ErrorPolicy& policy, std::vector<std::string>* explain_so_far) {
   OperationPlan plan;
-  Planner(scenario, library, step, policy, &plan).Run(strategy);
+  try {
+    Planner(scenario, library, step, policy, &plan).Run(strategy);
+  } catch (...) {
+    if (explain_so_far != nullptr) AppendExplanations(plan.motions, explain_so_far);
+    throw;
+  }
   return plan;
+}
+
+void AppendExplanations(const std::vector<PlannedMotion>& motions, std::vector<std::string>* out) {
+  for (const PlannedMotion& m : motions) {
+    for (const std::string& why : m.explain) out->push_back(m.label + ": " + why);
+  }
 }
 
 }  // namespace lama::feedback

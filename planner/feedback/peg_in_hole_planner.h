@@ -40,9 +40,15 @@ struct OperationPlan {
 
 // Instantiates `strategy` (INSERT, PEG-IN-HOLE, DROP-INTO, ...) for the plan step's OBJ1 (the peg)
 // and OBJ2 (the hole). A prerequisite that fails (the peg does not fit the hole, a CLEARANCE
-// bound) or a step that cannot be achieved is an InfeasibleError naming it.
+// bound) or a step that cannot be achieved is an InfeasibleError naming it; when it throws, the
+// explanations of the motions planned before the failure are appended to `explain_so_far` (if
+// given), as "LABEL: why".
 OperationPlan PlanPegInHole(const Scenario& scenario, const StrategyLibrary& library,
                             const AssemblyStep& step, const std::string& strategy,
-                            const ErrorPolicy& policy);
+                            const ErrorPolicy& policy,
+                            std::vector<std::string>* explain_so_far = nullptr);
+
+// Appends each motion's explanations to `out`, as "LABEL: why" (`lama compile --explain`).
+void AppendExplanations(const std::vector<PlannedMotion>& motions, std::vector<std::string>* out);
 
 }  // namespace lama::feedback

@@ -341,6 +341,43 @@ TEST(FeedbackCompileTest, APegWiderThanTheHoleIsInfeasible) {
   EXPECT_NE(r.err.find("radial clearance -0.004 in"), std::string::npos) << r.err;
 }
 
+// A compilation that fails mid-strategy still explains the motions planned before the failure:
+// with the rod held to within 0.1 in, DROP-INTO's SHIFT has no legal displacement, after ROTATE.
+TEST(FeedbackCompileTest, ExplainShowsTheMotionsPlannedBeforeAFailure) {
+  const std::string path = VariantScenario("vague_hold", {});
+  const std::string scene =
+      (fs::path(path).parent_path().parent_path() / "scenes" / "rod_over_pin.yaml").string();
+  std::string text = ReadFile(scene);
+  const std::string from = "uncertainty: {position: 0.003, angle: 0.3 deg}";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  WriteFile(scene, text.replace(at, from.size(), "uncertainty: {position: 0.1, angle: 0.3 deg}"));
+  std::vector<std::string> so_far;
+  try {
+    Compile(LoadScenario(path), StrategyLibrary::LoadDirectory(Src("scenarios/strategies")), {},
+            "rod_on_pin.yaml", &so_far);
+    FAIL() << "expected InfeasibleError";
+  } catch (const InfeasibleError& e) {
+    EXPECT_NE(std::string(e.what()).find("DROP-INTO/SHIFT has no legal displacement"),
+              std::string::npos)
+        << e.what();
+  }
+  ASSERT_FALSE(so_far.empty());
+  EXPECT_EQ(so_far.front().rfind("INSERT/DO/PEG-IN-HOLE/DROP/DROP-INTO/ROTATE: turn 0.1000 rad", 0),
+            0u)
+      << so_far.front();
+  // The CLI prints them before it exits 3; without --explain it prints none.
+  const std::string out = (fs::path(LAMA_BINARY_DIR) / "tmp" / "vague.llama").string();
+  const testing::CliResult r = testing::RunLama({"compile", path, "-o", out, "--explain"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("why each number was chosen, up to the failure:\n  " + so_far.front()),
+            std::string::npos)
+      << r.out;
+  const testing::CliResult quiet = testing::RunLama({"compile", path, "-o", out});
+  EXPECT_EQ(quiet.exit_code, 3) << quiet.err;
+  EXPECT_EQ(quiet.out.find("why each number"), std::string::npos) << quiet.out;
+}
+
 // A user's strategy file with a misspelt parameter generates a program the checker refuses: the
 // CLI reports it at the strategy step it comes from (exit 2, nothing written), not as a bug.
 TEST(FeedbackCompileTest, AStrategyThatDoesNotCheckIsReportedAtItsStep) {
