@@ -9,9 +9,7 @@
 #include "engine/common/units.h"
 
 namespace lama::feedback {
-namespace {
 
-// [PART] or [PART COMPONENT] naming a cylinder (want_hole false) or a cylinder-hole.
 CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePoses& poses,
                                 const sexpr::Node& ref, bool want_hole) {
   const char* what = want_hole ? "a cylinder-hole" : "a cylinder";
@@ -60,6 +58,8 @@ CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePos
   f.X_WC = poses.X_WP[static_cast<std::size_t>(f.part)] * comp.X_PC;
   return f;
 }
+
+namespace {
 
 double WrapAngle(double a) {
   while (a > kPi) a -= 2 * kPi;

@@ -72,6 +72,12 @@ struct InsertSetup {
   const CylinderFeature& fixed() const { return hole_in_hand ? peg : hole; }
 };
 
+// [PART] or [PART COMPONENT] naming a cylinder (want_hole false) or a cylinder-hole ([PART
+// COMPONENT] may name the solid around a hole: its hole), at `poses`. Bad references are
+// InputErrors at their location.
+CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePoses& poses,
+                                const sexpr::Node& ref, bool want_hole);
+
 // Resolves `peg_ref` ([PART] or [PART COMPONENT], a cylinder) and `hole_ref` (a cylinder-hole) in
 // the scenario's scene at its nominal poses. Exactly one of the two parts must be held by the hand
 // (placed in HAND). Bad references are InputErrors at their location.

@@ -481,6 +481,41 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
   return out;
 }
 
+namespace {
+
+// The next INSERT's path through a part grasped for the hole it carries (IV.1.3: the grasp must
+// hold through the operation that follows): the peg's cylinder along the hole's axis, through the
+// hole and out of both its mouths by the peg's length (which mouth the peg comes in by is chosen
+// at the approach). A finger over a mouth would be in the peg's way. Nothing when the part is not
+// the hole's, or holds the peg too.
+std::optional<spatial::SpatialObject> InsertPath(const SceneModel& scene,
+                                                 const spatial::ScenePoses& poses,
+                                                 const AssemblyStep& insert, int part) {
+  const sexpr::Node* a = insert.Arg("OBJ1");
+  const sexpr::Node* b = insert.Arg("OBJ2");
+  if (a == nullptr || b == nullptr) return std::nullopt;
+  const CylinderFeature hole = ResolveCylinder(scene, poses, *b, true);
+  if (hole.part != part) return std::nullopt;
+  const CylinderFeature peg = ResolveCylinder(scene, poses, *a, false);
+  if (peg.part == part) return std::nullopt;
+  // Outside the part only (inside it no finger can be), one solid beyond each mouth: a solid
+  // across the part would cover every angle about an axis through it (a PGSET's polar ranges).
+  spatial::SpatialObject path;
+  path.name = "INSERT-PATH";
+  path.kind = spatial::ObjectKind::kVolume;
+  for (const double end : {-1.0, 1.0}) {
+    const RigidTransform X_WS =
+        hole.X_WC * RigidTransform(Eigen::Vector3d(0, 0, end * (hole.length + peg.length) / 2));
+    path.solids.push_back(spatial::MakeSolid(
+        fmt::format("of [{}] out of [{} {}]'s {} mouth", peg.part_name, hole.part_name,
+                    hole.component_name, end > 0 ? "+z" : "-z"),
+        0, Primitive::Cylinder(std::min(peg.radius, hole.radius), peg.length), X_WS));
+  }
+  return path;
+}
+
+}  // namespace
+
 StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const AssemblyStep& step,
                        const AssemblyStep* next, const ErrorPolicy& policy) {
   const RobotModel& robot = scenario.robot;
@@ -494,7 +529,11 @@ StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const Assembl
   spatial::ScenePoses poses = spatial::NominalScenePoses(state->scene);
   poses.X_WH = state->X_WH();
   const RigidTransform X_WP = poses.X_WP[static_cast<std::size_t>(part)];
-  const pickplace::GraspWorld w = pickplace::MakeGraspWorld(state->scene, robot, poses, part);
+  pickplace::GraspWorld w = pickplace::MakeGraspWorld(state->scene, robot, poses, part);
+  const std::optional<spatial::SpatialObject> path =
+      next != nullptr && next->op == "INSERT" ? InsertPath(state->scene, poses, *next, part)
+                                              : std::nullopt;
+  if (path) w.world = w.world.With(*path);
 
   // The grasp must also hold where the part goes next (IV.1.3): at the vise for PLACE-IN-VISE.
   std::vector<pickplace::PrunedGset> gsets;
@@ -604,10 +643,14 @@ StepPlan PlanGraspStep(PlanState* state, const Scenario& scenario, const Assembl
       fmt::format("{} of {}", ToString(c->gset.gset.kind), c->gset.gset.component_name);
   state->held.hang_tilt = tilt ? tilt->angle : 0.0;
   state->held.hang_why = tilt ? tilt->explanation : std::string();
+  // Rounded as the motions' numbers are (1e-5 in; the angle to 1e-6 deg), so that the last bits of
+  // the grasp's arithmetic do not show.
+  const auto round = [](double v, double per) { return std::round(v * per) / per + 0.0; };
+  const Eigen::Vector3d& p_hand = X_WH.translation();
   out.info = {{"grasp", state->held.gset},
               {"opening", c->opening},
-              {"hand", {X_WH.translation().x(), X_WH.translation().y(), X_WH.translation().z()}},
-              {"hand_angle_deg", ToDegrees(Yaw(X_WH.rotation()))}};
+              {"hand", {round(p_hand.x(), 1e5), round(p_hand.y(), 1e5), round(p_hand.z(), 1e5)}},
+              {"hand_angle_deg", round(ToDegrees(Yaw(X_WH.rotation())), 1e6)}};
   return out;
 }
 

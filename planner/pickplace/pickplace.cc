@@ -101,6 +101,7 @@ std::optional<GraspChoice> ChooseGrasp(const std::vector<PrunedGset>& gsets, con
   auto better = [](const GraspChoice& a, const GraspChoice& b) {
     const int ra = PreferenceRank(a.gset.gset.kind), rb = PreferenceRank(b.gset.gset.kind);
     if (ra != rb) return ra < rb;
+    if (std::abs(a.box_area - b.box_area) > 1e-9) return a.box_area > b.box_area;
     if (std::abs(a.area - b.area) > 1e-9) return a.area > b.area;
     return a.distance_to_cg < b.distance_to_cg - 1e-12;
   };
@@ -128,15 +129,20 @@ std::optional<GraspChoice> ChooseGrasp(const std::vector<PrunedGset>& gsets, con
     c.X_PH = X_WP.inverse() * c.X_WH;
     c.opening = Opening(g.gset);
     c.area = g.LegalArea();
+    c.box_area = big.Volume();
     c.distance_to_cg = (c.X_WH.translation() - cg_W).norm();
     if (!best || better(c, *best)) best = c;
   }
   if (best) {
     best->why = fmt::format(
         "{} on {} ({}): preference rank {} (LGSET > PGSET[2] > PGSET[1] > PGSET[3]), legal area "
-        "{:.4g}, grasp point {:.4g} in from the center of gravity",
+        "{:.4g}{}, grasp point {:.4g} in from the center of gravity",
         ToString(best->gset.gset.kind), best->gset.gset.component_name, best->gset.gset.side,
-        PreferenceRank(best->gset.gset.kind), best->area, best->distance_to_cg);
+        PreferenceRank(best->gset.gset.kind), best->area,
+        best->box_area < best->area - 1e-9
+            ? fmt::format(" (its largest box {:.4g})", best->box_area)
+            : std::string(),
+        best->distance_to_cg);
   }
   return best;
 }

@@ -72,12 +72,16 @@ struct GraspChoice {
   RigidTransform X_PH;          // the grasp: the hand in the part's frame
   double opening = 0.0;         // the finger pads' distance (in)
   double area = 0.0;            // of the legal range
+  double box_area = 0.0;        // of its largest box, where the grasp point is
   double distance_to_cg = 0.0;  // from the grasp point to the part's center of gravity (in)
   std::string why;              // the ranking, for the user
 };
-// (c) The best grasp among the accessible gsets with legal ranges, or nothing. The grasp point is
-// the point of the largest legal box nearest the center of gravity, kept a quarter of the box's
-// size from its edges (errors in positioning, IV.6 (2)).
+// (c) The best grasp among the accessible gsets with legal ranges, or nothing: by the preference
+// of IV.6, then by the area of the largest legal box (the room for errors in positioning where
+// the fingers go: an obstacle that cuts the range into strips leaves little), then by the whole
+// legal area, then nearest the center of gravity. The grasp point is the point of the largest
+// legal box nearest the center of gravity, kept a quarter of the box's size from its edges
+// (errors in positioning, IV.6 (2)).
 std::optional<GraspChoice> ChooseGrasp(const std::vector<PrunedGset>& gsets, const GraspWorld& w,
                                        const RigidTransform& X_WP);
 

@@ -1099,6 +1099,39 @@ TEST(FeedbackPickPlaceTest, TheFingersFacesAreNamedInTheHandsAxes) {
   EXPECT_EQ(fingers, (std::set<std::string>{"HAND/FINGER+/LEFT", "HAND/FINGER-/LEFT"}));
 }
 
+// A part grasped for the hole the next INSERT puts a peg in is not held over the hole's mouths
+// (IV.1.3). The plate of peg_in_plate.yaml without its two stops: its largest faces are the ones
+// the hole goes through, and the fingers went there, over the hole (compile then failed at the
+// approach: "the hand's swept volume meets PEG"). The insertion's path leaves those faces two
+// strips above and below the hole, each smaller than the sides: the fingers take the sides.
+TEST(FeedbackPickPlaceTest, TheGraspLeavesTheInsertionsPathFree) {
+  const fs::path dir = fs::path(LAMA_BINARY_DIR) / "tmp" / "lama_feedback_free_plate";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string scene = ReadFile(Src("tests/data/feedback/peg_in_plate_scene.yaml"));
+  const std::size_t from = scene.find("workcell:");
+  const std::size_t to = scene.find("placements:");
+  ASSERT_TRUE(from != std::string::npos && to != std::string::npos && from < to);
+  scene.erase(from, to - from);
+  const std::string up = "../../../";
+  for (std::size_t at = scene.find(up); at != std::string::npos; at = scene.find(up))
+    scene.replace(at, up.size(), Src(""));
+  WriteFile((dir / "peg_in_plate_scene.yaml").string(), scene);
+  std::string scenario = ReadFile(Src("tests/data/feedback/peg_in_plate.yaml"));
+  const std::size_t robots = scenario.find(up);
+  ASSERT_NE(robots, std::string::npos);
+  scenario.replace(robots, up.size(), Src(""));
+  const std::string path = (dir / "peg_in_plate.yaml").string();
+  WriteFile(path, scenario);
+
+  const CompileResult r = CompileFile(path);
+  EXPECT_NE(r.program.find("LGSET on BODY (LEFT/RIGHT from TOP)"), std::string::npos)
+      << r.program.substr(0, 3000);
+  // (The piston of piston_assembly.yaml stays held across its pin-hole's axis at its center of
+  // gravity: the pin's path takes only the angles about the pin's axis out of its legal range,
+  // 1.728 to 1.118; the golden program shows it.)
+}
+
 // The rod's push ends with its bar's back on the piston's cavity wall, where the cavity's box
 // face lies flush with its two cylinders' sides: the simulator reports a contact with each, so
 // the three are predicted (before: only PISTON/BODY/BOTTOM, the face nearest the contact
