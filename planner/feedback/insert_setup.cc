@@ -139,6 +139,8 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   RelativeUncertainty& u = s.uncertainty;
   u.lateral = toward(*peg_pl, y_R) + toward(*hole_pl, y_R) + axis_xy;
   const double along = toward(*peg_pl, x_R) + toward(*hole_pl, x_R) + axis_xy;
+  u.moving_along = toward(hole_held ? *hole_pl : *peg_pl, x_R);
+  u.fixed_along = toward(hole_held ? *peg_pl : *hole_pl, x_R);
   if (std::abs(along - u.lateral) > 1e-12) u.approach = along;
   {
     const Placement& pf = hole_held ? *peg_pl : *hole_pl;

@@ -45,6 +45,12 @@ struct RelativeUncertainty {
   // (arm from the part's origin x sin(angle)). Not part of `lateral`: the shift and the landing
   // find the end where it is; the sideways contacts after them are met that much off the nominal.
   double fixed_swing = 0.0;
+  // in, along R's x: where each part sits in its holder (the moving one in the hand, the fixed one
+  // in the vise or on the table), from its placement's uncertainty. A landing measures the moving
+  // part against the fixed one, not either against the world: what a contact with anything else
+  // after it is met off the nominal by, with the x axis's accuracy.
+  double moving_along = 0.0;
+  double fixed_along = 0.0;
   std::string explanation;
 };
 

@@ -1020,10 +1020,22 @@ class Planner {
                       "long and [{} {}] {:.4g} in",
                       e.step->loc.ToString(), Fixed().part_name, Fixed().length, Moving().part_name,
                       Moving().component_name, Moving().length));
-    const double E = mated_ ? scenario_.robot.axis(Axis::kX).accuracy : Lateral();
-    for (PredictedContact& c : all) c.axis_range = c.axis_range.Dilated(E - sim_.sampling.lateral);
+    // How far off its simulated range each contact may be met, in readings (the push is a MOVE X
+    // TO, its CONTACT? range in LOCAL-REF): before mating the lateral uncertainty; once mated, the
+    // x axis's accuracy, plus where the held part sits in the hand along the fit (the landing
+    // measured it against the fixed part only), plus for a contact with the fixed part where that
+    // sits in its holder.
+    const RelativeUncertainty& u = setup_.uncertainty;
+    const double accuracy = scenario_.robot.axis(Axis::kX).accuracy;
+    const auto slack = [&](const PredictedContact& c) {
+      if (!mated_) return Lateral();
+      return accuracy + u.moving_along + (c.world.part == Fixed().part_name ? u.fixed_along : 0.0);
+    };
+    for (PredictedContact& c : all)
+      c.axis_range = c.axis_range.Dilated(slack(c) - sim_.sampling.lateral);
     if (!all.empty()) {
       const PredictedContact& stop = all.front();
+      const double E = slack(stop);
       if (!fits.Contains(stop.axis_range.lo) || !fits.Contains(stop.axis_range.hi))
         throw InfeasibleError(fmt::format(
             "{}: {}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in "
@@ -1044,9 +1056,16 @@ class Planner {
       }
       m.explain.push_back(fmt::format(
           "the push ends when {} meets {} at x in [{}, {}], where FITS-IN holds (center in [{}, "
-          "{}]): that contact is the goal; the motion may go {:.4g} past it",
+          "{}]): that contact is the goal; the motion may go {:.4g} past it{}",
           stop.moving.ToString(), met, Num(stop.axis_range.lo), Num(stop.axis_range.hi),
-          Num(fits.lo), Num(fits.hi), E));
+          Num(fits.lo), Num(fits.hi), E,
+          mated_ ? fmt::format(" (x accuracy {:.4g} + [{}] in the hand along the fit {:.4g}{})",
+                               accuracy, Moving().part_name, u.moving_along,
+                               stop.world.part == Fixed().part_name
+                                   ? fmt::format(" + [{}] in its holder {:.4g}", Fixed().part_name,
+                                                 u.fixed_along)
+                                   : std::string())
+                 : std::string()));
       m.must_contact = true;
       m.expected_termination = "FORCE";
       // A stop on a part that only hangs on the fixed peg gives way before the guard's force:
@@ -1055,6 +1074,9 @@ class Planner {
       const std::optional<SlidingResistance> slides = HangingResistance(scenario_, other, Fixed());
       const double guard = scenario_.robot.Parameter("inserting-force").value_or(0.0);
       if (slides && slides->force_n < guard) {
+        // It goes as far as for the hand's nominal hold: where the held part sits in the hand
+        // only moves where it touches, either way; farther, it would push the hanging part on.
+        if (mated_) m.end = stop.axis_range.hi - u.moving_along + accuracy;
         if (!fits.Contains(m.end))
           throw InfeasibleError(fmt::format(
               "{}: {}: {}, less than the inserting force {:.3g} N, and the push's end {} is "
@@ -1086,7 +1108,8 @@ class Planner {
             slides->explanation, guard, stop.moving.ToString(), Num(m.end), Num(short_of)));
       }
     } else {
-      m.end = fits.lo + E;
+      // Where the moving part ends on the fixed one: off by both parts' places in their holders.
+      m.end = fits.lo + (mated_ ? accuracy + u.moving_along + u.fixed_along : Lateral());
       m.expected_termination = "POSITION";
       m.explain.push_back(
           fmt::format("nothing stops the push: it goes to {} where FITS-IN holds", Num(m.end)));

@@ -1132,6 +1132,31 @@ TEST(FeedbackPickPlaceTest, TheGraspLeavesTheInsertionsPathFree) {
   // 1.728 to 1.118; the golden program shows it.)
 }
 
+// A push's end stop is met where the held part sits in the hand along the fit, which the landing
+// (against the peg) does not measure: the plate, held by its sides with the hand turned 90
+// degrees, is centered by the fingers across the fit only, and along it is where it was placed
+// (0.02 in) give or take x's accuracy. Its push's range used to be x's accuracy alone, and on
+// seeds 2 and 3 the run stopped at an ERROR "touched outside the predicted range" with the plate
+// home on the peg.
+TEST(FeedbackPickPlaceTest, APushsStopIsMetWhereTheHeldPartSitsInTheHand) {
+  const CompileResult r = CompileFile(Src("tests/data/feedback/peg_in_plate.yaml"));
+  const PlannedMotion& push = MotionEnding(r, "PUSH-INTO/PUSH");
+  ASSERT_FALSE(push.contacts.empty());
+  // Half the range: x accuracy 0.005 + the plate's placement 0.02 + x accuracy 0.005 (the hand
+  // that picked it up), with the simulated spread.
+  const double half = 0.005 + 0.025;
+  for (const PredictedContact& c : push.contacts)
+    EXPECT_GE(c.axis_range.Length(), 2 * half - 1e-9) << c.moving.ToString();
+  EXPECT_NEAR(push.end, push.contacts.front().axis_range.hi + half, 1e-9);
+  const fs::path out = fs::path(LAMA_BINARY_DIR) / "tmp" / "lama_plate_push_seed2";
+  fs::remove_all(out);
+  const testing::CliResult run = testing::RunLama(
+      {"run", Src("tests/data/feedback/peg_in_plate.yaml"), "--seed", "2", "--out", out.string()});
+  const nlohmann::json result = nlohmann::json::parse(ReadFile((out / "result.json").string()));
+  EXPECT_TRUE(result["error"].is_null()) << result["error"].dump();
+  EXPECT_TRUE(result["goal_met"].get<bool>()) << run.out;
+}
+
 // The rod's push ends with its bar's back on the piston's cavity wall, where the cavity's box
 // face lies flush with its two cylinders' sides: the simulator reports a contact with each, so
 // the three are predicted (before: only PISTON/BODY/BOTTOM, the face nearest the contact
