@@ -484,10 +484,10 @@ std::vector<PlannedMotion> Transfer(PlanState* state, const Scenario& scenario,
 namespace {
 
 // The next INSERT's path through a part grasped for the hole it carries (IV.1.3: the grasp must
-// hold through the operation that follows): the peg's cylinder along the hole's axis, through the
-// hole and out of both its mouths by the peg's length (which mouth the peg comes in by is chosen
-// at the approach). A finger over a mouth would be in the peg's way. Nothing when the part is not
-// the hole's, or holds the peg too.
+// hold through the operation that follows): the peg's cylinder along the hole's axis, out of
+// each of its mouths by the peg's length (which mouth the peg comes in by is chosen at the
+// approach, and a long peg may come out of the other). A finger over a mouth would be in the
+// peg's way. Nothing when the part is not the hole's, or holds the peg too.
 std::optional<spatial::SpatialObject> InsertPath(const SceneModel& scene,
                                                  const spatial::ScenePoses& poses,
                                                  const AssemblyStep& insert, int part) {
@@ -498,8 +498,8 @@ std::optional<spatial::SpatialObject> InsertPath(const SceneModel& scene,
   if (hole.part != part) return std::nullopt;
   const CylinderFeature peg = ResolveCylinder(scene, poses, *a, false);
   if (peg.part == part) return std::nullopt;
-  // Outside the part only (inside it no finger can be), one solid beyond each mouth: a solid
-  // across the part would cover every angle about an axis through it (a PGSET's polar ranges).
+  // One solid beyond each mouth, none inside the part (no finger can be there): a solid across
+  // it would cover every angle about an axis through it (a PGSET's polar ranges).
   spatial::SpatialObject path;
   path.name = "INSERT-PATH";
   path.kind = spatial::ObjectKind::kVolume;
