@@ -289,6 +289,7 @@ void CompileInto(const Scenario& scenario, const StrategyLibrary& library,
     pairs_both.insert(pairs_after.begin(), pairs_after.end());
     const std::string suffix = "/" + switch_label;
     bool after_switch = false;
+    AppendExplanations(planned, &result.explain);
     for (const PlannedMotion& m : planned) {
       const bool is_switch =
           !switch_label.empty() && m.label.size() >= suffix.size() &&
@@ -299,7 +300,6 @@ void CompileInto(const Scenario& scenario, const StrategyLibrary& library,
       const int first_line = line + 1;
       const std::string code = GenerateMotion(m, &line, &motion_line);
       text += code;
-      for (const std::string& why : m.explain) result.explain.push_back(m.label + ": " + why);
       for (const ErrorQuestion& q : m.questions) result.questions.push_back(q);
       if (m.expected_termination.empty()) continue;  // SETQ
       nlohmann::json mj;
