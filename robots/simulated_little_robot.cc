@@ -791,7 +791,12 @@ MotionResult SimulatedLittleRobot::Move(const MotionRequest& request) {
   }
   {
     const BodyId held = held_part_ >= 0 ? part_bodies_[static_cast<std::size_t>(held_part_)] : -1;
-    for (const Contact& c : world_->contacts()) {
+    // Parts riding with a carried part rest where their ride began (they do not touch it while
+    // they ride).
+    std::vector<Contact> touching = world_->contacts();
+    const std::vector<Contact> riding = world_->riding_contacts();
+    touching.insert(touching.end(), riding.begin(), riding.end());
+    for (const Contact& c : touching) {
       if (c.normal_impulse_ns <= 0) continue;
       const bool a_first = c.a.body == hand_ || c.a.body == held ||
                            (c.b.body != hand_ && c.b.body != held && c.a.body < c.b.body);

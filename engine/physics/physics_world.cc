@@ -2,6 +2,7 @@
 
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
@@ -49,6 +50,17 @@ struct Body {
   btTransform rest_anchor = btTransform::getIdentity();
   double rest_since = -1.0;
   double moved_at = 0.0;  // kinematic bodies: when last moved
+  // Riding with a carried part (WorldSettings::ride_with_carrier): the carrier's body, the joint
+  // that holds this part to it, and the contacts it had there when the ride began. While riding
+  // it does not collide with the carrier or with the carrier's other riders.
+  int riding_on = -1;
+  std::unique_ptr<btFixedConstraint> ride;
+  std::vector<Contact> ride_contacts;
+  // Where the part has stayed relative to `ride_carrier` since `ride_since` (negative: not
+  // watched).
+  int ride_carrier = -1;
+  btTransform ride_anchor = btTransform::getIdentity();
+  double ride_since = -1.0;
 };
 
 // Bullet scales the rotation of the split impulse (the pass that pushes penetrating bodies apart
@@ -92,6 +104,16 @@ void PrincipalAxes(const Eigen::Matrix3d& I, Eigen::Matrix3d* R, Eigen::Vector3d
   *R = es.eigenvectors();
   if (R->determinant() < 0) R->col(2) *= -1;
   *moments = es.eigenvalues();
+}
+
+// Union-find: the root of i's set in `parent`, halving the path on the way.
+int FindRoot(std::vector<int>* parent, int i) {
+  std::vector<int>& p = *parent;
+  while (p[static_cast<std::size_t>(i)] != i) {
+    p[static_cast<std::size_t>(i)] = p[static_cast<std::size_t>(p[static_cast<std::size_t>(i)])];
+    i = p[static_cast<std::size_t>(i)];
+  }
+  return i;
 }
 
 }  // namespace
@@ -156,6 +178,9 @@ struct PhysicsWorld::Impl {
   ~Impl() {
     for (Joint& j : joints) {
       if (j.grip) world.removeConstraint(j.grip.get());
+    }
+    for (auto& b : bodies) {
+      if (b->ride) world.removeConstraint(b->ride.get());
     }
     for (auto& b : bodies) world.removeRigidBody(b->rb.get());
   }
@@ -284,6 +309,10 @@ struct PhysicsWorld::Impl {
   // Wakes the dynamic bodies touching `b` (Bullet does not wake what rests on a moving kinematic
   // body).
   void WakeNeighbours(const Body& b) {
+    // ... and its riders (WorldSettings::ride_with_carrier), which follow it by their joints.
+    for (const auto& r : bodies) {
+      if (r->riding_on == b.rb->getUserIndex()) r->rb->activate(true);
+    }
     for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
       const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
       if (m->getNumContacts() == 0) continue;
@@ -384,7 +413,7 @@ struct PhysicsWorld::Impl {
         rested[i] = 1;
         continue;
       }
-      if (b.part < 0 || !b.may_sleep || b.grips > 0) {
+      if (b.part < 0 || !b.may_sleep || b.grips > 0 || b.riding_on >= 0) {
         b.rest_since = -1.0;
         continue;
       }
@@ -399,14 +428,7 @@ struct PhysicsWorld::Impl {
         rested[i] = 1;
       }
     }
-    const auto find = [&group](int i) {
-      while (group[static_cast<std::size_t>(i)] != i) {
-        group[static_cast<std::size_t>(i)] =
-            group[static_cast<std::size_t>(group[static_cast<std::size_t>(i)])];
-        i = group[static_cast<std::size_t>(i)];
-      }
-      return i;
-    };
+    const auto find = [&group](int i) { return FindRoot(&group, i); };
     btOverlappingPairCache* pairs = world.getPairCache();
     const btBroadphasePair* pair = pairs->getOverlappingPairArrayPtr();
     for (int i = 0; i < pairs->getNumOverlappingPairs(); ++i, ++pair) {
@@ -431,6 +453,199 @@ struct PhysicsWorld::Impl {
         continue;
       Sleep(b.rb.get());
       b.rest_since = -1.0;
+    }
+  }
+
+  // Riding (WorldSettings::ride_with_carrier). A body's carrier if it rides, else itself.
+  int RideRoot(int id) const {
+    const int c = body(id).riding_on;
+    return c >= 0 ? c : id;
+  }
+
+  // The groups that move as one: a rider is in its carrier's, and so is the body gripping the
+  // carrier (a rod hanging from a carried piston may lean on the hand).
+  void FindRideGroups(std::vector<int>* group) const {
+    group->resize(bodies.size());
+    for (std::size_t i = 0; i < bodies.size(); ++i) (*group)[i] = RideRoot(static_cast<int>(i));
+    for (const Joint& j : joints) {
+      if (j.grip) (*group)[static_cast<std::size_t>(j.holder)] = j.held;
+    }
+  }
+
+  void SetRideCollisions(int a, int b, bool enabled) {
+    Body& ba = body(a);
+    Body& bb = body(b);
+    ba.rb->setIgnoreCollisionCheck(bb.rb.get(), !enabled);
+    bb.rb->setIgnoreCollisionCheck(ba.rb.get(), !enabled);
+    if (!enabled) {
+      DropPair(ba, bb);
+      return;
+    }
+    // The broadphase does not report a pair it already knew again: give it back the pair, which
+    // it drops at its next clean-up if the boxes do not overlap.
+    btBroadphaseProxy* pa = ba.rb->getBroadphaseHandle();
+    btBroadphaseProxy* pb = bb.rb->getBroadphaseHandle();
+    if (pa != nullptr && pb != nullptr &&
+        TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax))
+      world.getPairCache()->addOverlappingPair(pa, pb);
+  }
+
+  // A part held in the hand or clamped in the vise (kinematic) may carry parts that rest on it.
+  bool MayCarry(int id) const {
+    const Body& c = body(id);
+    return c.part >= 0 &&
+           ((c.kind == BodyKind::kDynamic && c.grips > 0) || c.kind == BodyKind::kKinematic);
+  }
+
+  // The riders of `carrier`.
+  std::vector<int> RidersOf(int carrier) const {
+    std::vector<int> out;
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (bodies[i]->riding_on == carrier) out.push_back(static_cast<int>(i));
+    }
+    return out;
+  }
+
+  void StartRide(int p, int carrier) {
+    Body& b = body(p);
+    Body& c = body(carrier);
+    const std::vector<int> others = RidersOf(carrier);
+    b.ride = std::make_unique<btFixedConstraint>(
+        *c.rb, *b.rb, c.rb->getWorldTransform().inverseTimes(b.rb->getWorldTransform()),
+        btTransform::getIdentity());
+    for (int axis = 0; axis < 6; ++axis)
+      b.ride->setParam(BT_CONSTRAINT_STOP_ERP, settings.joint_erp, axis);
+    world.addConstraint(b.ride.get(), false);
+    b.riding_on = carrier;
+    b.ride_since = -1.0;
+    SetRideCollisions(p, carrier, false);
+    for (int o : others) SetRideCollisions(p, o, false);
+    // The contacts it leaves behind (with the carrier and its other riders; the hand's go on)
+    // are where it rests, for whoever asks what touched at the start of a motion.
+    b.ride_contacts.clear();
+    const auto left = [&](int other) {
+      return other == carrier || std::find(others.begin(), others.end(), other) != others.end();
+    };
+    auto kept = std::remove_if(contacts.begin(), contacts.end(), [&](const Contact& k) {
+      const bool gone = (k.a.body == p && left(k.b.body)) || (k.b.body == p && left(k.a.body));
+      if (gone) b.ride_contacts.push_back(k);
+      return gone;
+    });
+    contacts.erase(kept, contacts.end());
+  }
+
+  // Ends every ride on `carrier`: its riders collide again with it and with each other.
+  void EndRides(int carrier) {
+    const std::vector<int> riders = RidersOf(carrier);
+    if (riders.empty()) return;
+    for (int p : riders) {
+      Body& b = body(p);
+      world.removeConstraint(b.ride.get());
+      b.ride.reset();
+      b.riding_on = -1;
+      b.ride_contacts.clear();
+      b.ride_since = -1.0;
+      b.rb->activate(true);
+    }
+    for (std::size_t i = 0; i < riders.size(); ++i) {
+      SetRideCollisions(riders[i], carrier, true);
+      for (std::size_t k = i + 1; k < riders.size(); ++k)
+        SetRideCollisions(riders[i], riders[k], true);
+    }
+  }
+
+  // The group of `id`, if it rides or carries, stops riding (the world changed around it).
+  void EndRidesOf(int id) { EndRides(RideRoot(id)); }
+
+  // A free part that touches only a held or clamped part (or what rides on it, or the hand
+  // holding it) and has stayed within rest_distance_in and rest_turn_rad of one pose relative to
+  // it for sleep_after_s rides with it, joined rigidly, until anything of the group touches
+  // something else or the world changes around it (WorldSettings::ride_with_carrier).
+  void UpdateRides() {
+    const std::size_t n = bodies.size();
+    std::vector<int>& group = ride_group;
+    std::vector<char>& outside = ride_outside;  // touches something outside its group
+    std::vector<int>& only = ride_only;         // the one group it touches (-1: none, -2: several)
+    FindRideGroups(&group);
+    outside.assign(n, 0);
+    only.assign(n, -1);
+    const int nm = dispatcher.getNumManifolds();
+    auto touching = [&](auto&& visit) {
+      for (int k = 0; k < nm; ++k) {
+        const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(k);
+        if (m->getNumContacts() == 0) continue;
+        const int i = m->getBody0()->getUserIndex();
+        const int j = m->getBody1()->getUserIndex();
+        if (i >= 0 && j >= 0) visit(i, j);
+      }
+    };
+    // A free part that touches one group only, itself or with the free parts it touches, may
+    // join it: its touch is not from outside.
+    auto may_join = [&](int id) {
+      const Body& b = body(id);
+      return b.part >= 0 && b.kind == BodyKind::kDynamic && b.grips == 0 && b.may_sleep &&
+             group[static_cast<std::size_t>(id)] == id && RidersOf(id).empty();
+    };
+    std::vector<int>& cluster = ride_cluster;
+    cluster.resize(n);
+    for (std::size_t i = 0; i < n; ++i) cluster[i] = static_cast<int>(i);
+    const auto find = [&cluster](int i) { return FindRoot(&cluster, i); };
+    touching([&](int i, int j) {
+      if (may_join(i) && may_join(j)) cluster[static_cast<std::size_t>(find(i))] = find(j);
+    });
+    touching([&](int i, int j) {
+      const int ci = find(i);
+      const int cj = find(j);
+      if (ci == cj) return;
+      for (auto [c, g] : {std::pair{ci, group[static_cast<std::size_t>(j)]},
+                          std::pair{cj, group[static_cast<std::size_t>(i)]}}) {
+        int& o = only[static_cast<std::size_t>(c)];
+        o = o == -1 || o == g ? g : -2;
+      }
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      if (may_join(static_cast<int>(i)))
+        only[i] = only[static_cast<std::size_t>(find(static_cast<int>(i)))];
+    }
+    touching([&](int i, int j) {
+      const int gi = group[static_cast<std::size_t>(i)];
+      const int gj = group[static_cast<std::size_t>(j)];
+      if (gi == gj || find(i) == find(j)) return;
+      if (may_join(j) && only[static_cast<std::size_t>(j)] == gi) return;
+      if (may_join(i) && only[static_cast<std::size_t>(i)] == gj) return;
+      outside[static_cast<std::size_t>(i)] = outside[static_cast<std::size_t>(j)] = 1;
+    });
+    // A group that touches anything outside stops riding.
+    std::vector<char>& group_out = ride_group_outside;
+    group_out.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (outside[i]) group_out[static_cast<std::size_t>(group[i])] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (group_out[i] && !RidersOf(static_cast<int>(i)).empty()) EndRides(static_cast<int>(i));
+    }
+    const double reach = settings.rest_distance_in * kInch;
+    for (std::size_t i = 0; i < n; ++i) {
+      Body& b = *bodies[i];
+      const int c = only[i];
+      const bool candidate = c >= 0 && may_join(static_cast<int>(i)) && !outside[i] &&
+                             !group_out[static_cast<std::size_t>(c)] && MayCarry(c);
+      if (!candidate) {
+        b.ride_since = -1.0;
+        continue;
+      }
+      const btTransform X_CP =
+          body(c).rb->getWorldTransform().inverseTimes(b.rb->getWorldTransform());
+      const btQuaternion turn = b.ride_anchor.getRotation().inverse() * X_CP.getRotation();
+      if (b.ride_since < 0 || b.ride_carrier != c ||
+          (X_CP.getOrigin() - b.ride_anchor.getOrigin()).length() > reach ||
+          turn.getAngleShortestPath() > settings.rest_turn_rad) {
+        b.ride_anchor = X_CP;
+        b.ride_carrier = c;
+        b.ride_since = time;
+      } else if (time - b.ride_since >= settings.sleep_after_s) {
+        StartRide(static_cast<int>(i), c);
+      }
     }
   }
 
@@ -462,9 +677,14 @@ struct PhysicsWorld::Impl {
 
   const SceneModel& scene;
   WorldSettings settings;
-  std::vector<int> rest_group;        // PutRestingPartsToSleep's scratch: each body's island
-  std::vector<char> rest_done;        // ... whether the body has rested
-  std::vector<char> rest_group_done;  // ... whether every body of the island has
+  std::vector<int> rest_group;           // PutRestingPartsToSleep's scratch: each body's island
+  std::vector<char> rest_done;           // ... whether the body has rested
+  std::vector<char> rest_group_done;     // ... whether every body of the island has
+  std::vector<int> ride_group;           // UpdateRides's scratch
+  std::vector<char> ride_outside;        // ...
+  std::vector<int> ride_cluster;         // ...
+  std::vector<int> ride_only;            // ...
+  std::vector<char> ride_group_outside;  // ...
   CollisionSettings cs;
   FrictionTable friction;
   double friction_scale = 1.0;
@@ -631,6 +851,7 @@ Eigen::Vector3d PhysicsWorld::AngularVelocity(BodyId id) const {
 
 void PhysicsWorld::SetPose(BodyId id, const RigidTransform& X_TR) {
   Body& b = impl_->body(id);
+  if (b.kind != BodyKind::kKinematic) impl_->EndRidesOf(id);
   const btTransform X_TB = ToBt(X_TR) * b.X_RB;
   if (b.kind == BodyKind::kKinematic && !(X_TB == b.rb->getWorldTransform())) {
     b.rb->activate(true);
@@ -652,6 +873,7 @@ void PhysicsWorld::SetKind(BodyId id, BodyKind kind) {
   Body& b = w.body(id);
   if (b.kind == kind) return;
   LAMA_CHECK(b.kind != BodyKind::kStatic && kind != BodyKind::kStatic);
+  w.EndRidesOf(id);
   w.world.removeRigidBody(b.rb.get());
   b.kind = kind;
   int flags = b.rb->getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT;
@@ -724,11 +946,15 @@ void PhysicsWorld::SetBoxCollisionEnabled(BodyId body, int box, BodyId other, bo
   impl_->DropPair(b, impl_->body(other));
 }
 
+// A force on a part that rides or carries ends its group's rides: only weight and the grip are
+// carried rigidly.
 void PhysicsWorld::ApplyForce(BodyId id, const Eigen::Vector3d& force_n) {
+  if (impl_->body(id).part >= 0) impl_->EndRidesOf(id);
   impl_->body(id).rb->applyCentralForce(ToBtDirection(force_n / kNewtonsPerUnitForce));
 }
 
 void PhysicsWorld::ApplyTorque(BodyId id, const Eigen::Vector3d& torque_nm) {
+  if (impl_->body(id).part >= 0) impl_->EndRidesOf(id);
   impl_->body(id).rb->applyTorque(ToBtDirection(torque_nm / kNmPerUnitTorque));
 }
 
@@ -738,6 +964,7 @@ JointId PhysicsWorld::AddGrip(BodyId holder, BodyId held, const RigidTransform& 
   Body& a = w.body(holder);
   Body& b = w.body(held);
   const btTransform G = ToBt(X_TG);
+  w.EndRidesOf(held);
   Joint j;
   j.holder = holder;
   j.held = held;
@@ -758,6 +985,7 @@ void PhysicsWorld::RemoveJoint(JointId joint) {
   LAMA_CHECK(joint >= 0 && joint < static_cast<int>(w.joints.size()));
   Joint& j = w.joints[static_cast<std::size_t>(joint)];
   if (!j.grip) return;
+  w.EndRidesOf(j.held);
   w.world.removeConstraint(j.grip.get());
   j.grip.reset();
   --w.body(j.held).grips;
@@ -807,6 +1035,7 @@ void PhysicsWorld::Step() {
   w.time += w.settings.time_step_s;
   w.PutRestingPartsToSleep();
   w.CollectContacts();
+  if (w.settings.ride_with_carrier) w.UpdateRides();
   ++w.steps;
 }
 
@@ -816,10 +1045,23 @@ PhysicsWorld::Stats PhysicsWorld::stats() const {
   s.points = static_cast<int>(impl_->contacts.size());
   s.exact_pairs = impl_->cs.exact_pairs;
   s.gjk_pairs = impl_->cs.gjk_pairs;
+  for (const auto& b : impl_->bodies) s.riding += b->riding_on >= 0 ? 1 : 0;
+  for (auto& b : impl_->bodies)
+    if (b->rb->isActive() && !b->rb->isStaticObject()) ++s.awake;
   return s;
 }
 
 const std::vector<Contact>& PhysicsWorld::contacts() const { return impl_->contacts; }
+
+std::vector<Contact> PhysicsWorld::riding_contacts() const {
+  std::vector<Contact> out;
+  for (const auto& b : impl_->bodies) {
+    out.insert(out.end(), b->ride_contacts.begin(), b->ride_contacts.end());
+  }
+  return out;
+}
+
+bool PhysicsWorld::riding(BodyId id) const { return impl_->body(id).riding_on >= 0; }
 
 std::vector<Contact> PhysicsWorld::ContactsBetween(BodyId a, BodyId b) const {
   struct Callback : btCollisionWorld::ContactResultCallback {

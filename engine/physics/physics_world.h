@@ -143,11 +143,17 @@ class PhysicsWorld {
     int points = 0;        // contact points after the last step
     long exact_pairs = 0;  // pin/hole-face pairs solved exactly, since the start
     long gjk_pairs = 0;    // pin/hole-face pairs left to GJK, since the start
+    int awake = 0;         // bodies awake (moving or kinematic, not asleep) after the last step
+    int riding = 0;        // parts riding with a carried part now
   };
   Stats stats() const;
 
   // Every contact point of the last step (including speculative ones, distance > 0).
   const std::vector<Contact>& contacts() const;
+  // The contacts of the parts riding with a carried part (WorldSettings::ride_with_carrier) as
+  // they were when each ride began: they rest there, but are not among contacts() while riding.
+  std::vector<Contact> riding_contacts() const;
+  bool riding(BodyId body) const;
   // Contacts between two bodies now, without stepping (for set-up checks).
   std::vector<Contact> ContactsBetween(BodyId a, BodyId b) const;
   // "PISTON-ROD/PIN-END-HOLE/SIDE", "HAND/FINGER+/BACK", "TABLE/TOP", ...

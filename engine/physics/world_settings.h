@@ -72,6 +72,12 @@ struct WorldSettings {
   // walks along the pin 0.004 in/s (0.06 in while the rod is fetched); a real one stays put.
   double rest_distance_in = 0.003;  // 0: off
   double rest_turn_rad = 0.01;
+  // A part that touches only a part held in the hand (or what rides on it) and stays within
+  // rest_distance_in and rest_turn_rad of one pose relative to it for sleep_after_s rides with it,
+  // joined rigidly, as static friction holds it, and does not collide with it, until anything of
+  // the group touches something else, the grip lets go or the part is moved. A rod hanging on a
+  // pin in a carried piston then costs a joint, not 300 manifolds of pieces touching.
+  bool ride_with_carrier = true;
 };
 
 }  // namespace lama::physics

@@ -288,17 +288,22 @@ TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
   EXPECT_EQ(w.piece_count(w.AddPart(Scene().FindPart("PIN"), RigidTransform())), 1);
 }
 
-// A block held by a kinematic holder: friction holds its weight when the limit is above it and
-// lets it slide when below.
-double GripSlip(double limit_n, GripState* state) {
-  PhysicsWorld w(Scene(), WorldSettings{});
+// A kinematic holder at (0, 0, 1): one finger beside where a block centred there would be.
+BodyId AddHolder(PhysicsWorld* w) {
   BoxBodySpec holder;
   holder.name = "HAND";
   holder.kind = BodyKind::kKinematic;
   holder.X_TR = RigidTransform(Eigen::Vector3d(0, 0, 1.0));
   holder.boxes.push_back({"FINGER", Eigen::Vector3d(0.1, 0.3, 0.3),
                           RigidTransform(Eigen::Vector3d(0.3, 0, 0)), "steel"});
-  const BodyId h = w.AddBoxes(holder);
+  return w->AddBoxes(holder);
+}
+
+// A block held by a kinematic holder: friction holds its weight when the limit is above it and
+// lets it slide when below.
+double GripSlip(double limit_n, GripState* state) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  const BodyId h = AddHolder(&w);
   const BodyId block =
       w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
   w.SetCollisionEnabled(h, block, false);
@@ -322,6 +327,133 @@ TEST(PhysicsWorldTest, GripsSlipBeyondTheirFrictionLimit) {
   EXPECT_TRUE(slips.slipping);
   EXPECT_GT(slips.slip_in, 0.5);
   EXPECT_NEAR(slips.force_on_held_T.z(), 0.5 * weight, 0.02 * weight);
+}
+
+// A part resting on a held part rides with it (WorldSettings::ride_with_carrier): joined rigidly
+// once it has stayed put on it for sleep_after_s, its weight still on the grip, its pieces no
+// longer touching the carrier's; anything of the two touching something else ends the ride, and
+// their contacts are back at the next step.
+TEST(PhysicsWorldTest, APartRestingOnAHeldPartRidesWithIt) {
+  const double weight = 0.5 * 0.4 * 0.3 * 16.387064 * 7.85e-3 * 9.80665;  // N, one block
+  // Rounded to a hundredth, for the logs.
+  const auto Near = [](const std::string& what, double v) {
+    return what + ": " + std::to_string(std::lround(v * 100) / 100.0).substr(0, 4);
+  };
+  const auto run = [&](bool ride, std::vector<std::string>* log) {
+    WorldSettings ws;
+    ws.ride_with_carrier = ride;
+    PhysicsWorld w(Scene(), ws);
+    AddTable(&w);
+    const BodyId h = AddHolder(&w);
+    const BodyId lower =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
+    const BodyId upper =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(-0.05, 0, 1.3)));
+    w.SetCollisionEnabled(h, lower, false);
+    w.SetSleepAllowed(lower, false);  // as the hand's island keeps it awake
+    const JointId grip =
+        w.AddGrip(h, lower, RigidTransform(Eigen::Vector3d(0, 0, 1.0)), {10 * weight, 1.0});
+    StepFor(&w, 0.4);
+    log->push_back("riding after rest: " + std::to_string(w.riding(upper)));
+    log->push_back("stats riding: " + std::to_string(w.stats().riding));
+    // Carried 0.5 in along x at 1 in/s, then lowered until the lower block lands on the table.
+    const double dt = w.settings().time_step_s;
+    const RigidTransform upper_in_lower_before = w.Pose(lower).inverse() * w.Pose(upper);
+    log->push_back(Near("grip force at rest / weights", w.Grip(grip).force_on_held_T.z() / weight));
+    // Smoothly, as the axes move: 0.5 in along x in 1 s (at most 2.5 in/s^2).
+    const long steps = std::lround(1.0 / dt);
+    double x = 0.0;
+    for (long i = 1; i <= steps; ++i) {
+      x = 0.25 * (1 - std::cos(kPi * static_cast<double>(i) / static_cast<double>(steps)));
+      w.SetPose(h, RigidTransform(Eigen::Vector3d(x, 0, 1.0)));
+      w.Step();
+    }
+    StepFor(&w, 0.1);
+    const RigidTransform moved =
+        upper_in_lower_before.inverse() * w.Pose(lower).inverse() * w.Pose(upper);
+    EXPECT_LT(moved.translation().norm(), 1e-4) << "ride " << ride;
+    log->push_back(Near("grip force after / weights", w.Grip(grip).force_on_held_T.z() / weight));
+    int between = 0;
+    for (const Contact& c : w.contacts()) {
+      if ((c.a.body == lower && c.b.body == upper) || (c.a.body == upper && c.b.body == lower))
+        ++between;
+    }
+    log->push_back("contacts between them while carried: " + std::to_string(between > 0));
+    double z = 1.0;
+    bool touched = false;
+    while (!touched && z > 0.0) {
+      z -= 0.2 * dt;
+      w.SetPose(h, RigidTransform(Eigen::Vector3d(x, 0, z)));
+      w.Step();
+      for (const Contact& c : w.contacts()) touched = touched || c.a.body == 0 || c.b.body == 0;
+    }
+    log->push_back("riding once the lower block touches the table: " +
+                   std::to_string(w.riding(upper)));
+    w.Step();
+    between = 0;
+    for (const Contact& c : w.contacts()) {
+      if ((c.a.body == lower && c.b.body == upper) || (c.a.body == upper && c.b.body == lower))
+        ++between;
+    }
+    log->push_back("contacts between them after: " + std::to_string(between > 0));
+    EXPECT_GT(z, 0.14);
+    return w.Pose(upper);
+  };
+  std::vector<std::string> riding;
+  std::vector<std::string> not_riding;
+  const RigidTransform with = run(true, &riding);
+  const RigidTransform without = run(false, &not_riding);
+  EXPECT_EQ(
+      riding,
+      (std::vector<std::string>{
+          "riding after rest: 1", "stats riding: 1", "grip force at rest / weights: 2.00",
+          "grip force after / weights: 2.00", "contacts between them while carried: 0",
+          "riding once the lower block touches the table: 0", "contacts between them after: 1"}));
+  EXPECT_EQ(
+      not_riding,
+      (std::vector<std::string>{
+          "riding after rest: 0", "stats riding: 0", "grip force at rest / weights: 2.00",
+          "grip force after / weights: 2.00", "contacts between them while carried: 1",
+          "riding once the lower block touches the table: 0", "contacts between them after: 1"}));
+  // Where the upper block ends up is the same either way.
+  EXPECT_LT((with.translation() - without.translation()).norm(), 1e-4);
+}
+
+// A part resting on a clamped (kinematic) part rides with it too, and may sleep there as it
+// would on any kinematic body: moving the carrier wakes it, and it follows.
+TEST(PhysicsWorldTest, ARiderOfAClampedPartFollowsItWhenItMoves) {
+  const auto run = [](bool ride, bool* rode) {
+    WorldSettings ws;
+    ws.ride_with_carrier = ride;
+    PhysicsWorld w(Scene(), ws);
+    const BodyId lower =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
+    w.SetKind(lower, BodyKind::kKinematic);
+    const BodyId upper =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(-0.05, 0, 1.3)));
+    StepFor(&w, 0.6);
+    *rode = w.riding(upper);
+    // Raised 0.2 in and turned 0.1 rad about x in 1 s, smoothly.
+    const double dt = w.settings().time_step_s;
+    const long steps = std::lround(1.0 / dt);
+    for (long i = 1; i <= steps; ++i) {
+      const double s =
+          0.5 * (1 - std::cos(kPi * static_cast<double>(i) / static_cast<double>(steps)));
+      w.SetPose(lower, RigidTransform(Eigen::AngleAxisd(0.1 * s, Eigen::Vector3d::UnitX()).matrix(),
+                                      Eigen::Vector3d(0, 0, 1.0 + 0.2 * s)));
+      w.Step();
+    }
+    StepFor(&w, 0.1);
+    return w.Pose(lower).inverse() * w.Pose(upper);
+  };
+  bool rode = false;
+  const RigidTransform with = run(true, &rode);
+  EXPECT_TRUE(rode);
+  const RigidTransform without = run(false, &rode);
+  EXPECT_FALSE(rode);
+  // On it, where it was put (0.3 in above, 0.05 in aside), either way.
+  EXPECT_LT((with.translation() - Eigen::Vector3d(-0.05, 0, 0.3)).norm(), 1e-4);
+  EXPECT_LT((without.translation() - Eigen::Vector3d(-0.05, 0, 0.3)).norm(), 1e-4);
 }
 
 TEST(PhysicsWorldTest, SameInputsGiveBitIdenticalTrajectories) {
