@@ -55,6 +55,8 @@ struct Body {
   // it does not collide with the carrier or with the carrier's other riders.
   int riding_on = -1;
   std::unique_ptr<btFixedConstraint> ride;
+  btJointFeedback ride_feedback;  // the joint's force on this part, last step
+  int ride_awake_steps = 0;       // steps it has been awake in a row since its ride began
   std::vector<Contact> ride_contacts;
   // Where the part has stayed relative to `ride_carrier` since `ride_since` (negative: not
   // watched).
@@ -149,6 +151,9 @@ struct PhysicsWorld::Impl {
     world.getDispatchInfo().m_deterministicOverlappingPairs = true;
     btContactSolverInfo& si = world.getSolverInfo();
     si.m_numIterations = ws.solver_iterations;
+    // Bullet's residual is the largest squared change of a row's velocity in an iteration.
+    si.m_leastSquaresResidualThreshold =
+        ws.solver_converged_in_s * kInch * ws.solver_converged_in_s * kInch;
     si.m_splitImpulse = 1;
     si.m_splitImpulsePenetrationThreshold = 0.0;  // always correct penetration without energy
     si.m_erp2 = ws.contact_erp;
@@ -198,10 +203,12 @@ struct PhysicsWorld::Impl {
   void RebuildFriction() {
     const std::size_t n = friction.materials.size();
     friction.mu.assign(n * n, 0.0);
+    least_friction = n > 0 ? std::numeric_limits<double>::infinity() : 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < n; ++j) {
         friction.mu[i * n + j] =
             friction_scale * scene.Friction(friction.materials[i], friction.materials[j]);
+        least_friction = std::min(least_friction, friction.mu[i * n + j]);
       }
     }
   }
@@ -515,9 +522,19 @@ struct PhysicsWorld::Impl {
         btTransform::getIdentity());
     for (int axis = 0; axis < 6; ++axis)
       b.ride->setParam(BT_CONSTRAINT_STOP_ERP, settings.joint_erp, axis);
+    // It moves as its carrier does from now on (what is left of its rocking there, which the
+    // rest rule allows, is the solver's, not the part's).
+    b.rb->setLinearVelocity(c.rb->getVelocityInLocalPoint(b.rb->getCenterOfMassPosition() -
+                                                          c.rb->getCenterOfMassPosition()));
+    b.rb->setAngularVelocity(c.rb->getAngularVelocity());
+    b.ride->enableFeedback(true);
+    b.ride_feedback = btJointFeedback();
+    b.ride_feedback.m_appliedForceBodyB = -b.rb->getGravity() / b.rb->getInvMass();  // its weight
+    b.ride->setJointFeedback(&b.ride_feedback);
     world.addConstraint(b.ride.get(), false);
     b.riding_on = carrier;
     b.ride_since = -1.0;
+    b.ride_awake_steps = 0;
     SetRideCollisions(p, carrier, false);
     for (int o : others) SetRideCollisions(p, o, false);
     // The contacts it leaves behind (with the carrier and its other riders; the hand's go on)
@@ -552,6 +569,17 @@ struct PhysicsWorld::Impl {
       for (std::size_t k = i + 1; k < riders.size(); ++k)
         SetRideCollisions(riders[i], riders[k], true);
     }
+  }
+
+  // Whether the joint holding a rider to its carrier pulls it harder than the least friction
+  // coefficient of the scene times its weight (beyond what its weight asks of it).
+  bool ShakenLoose(const Body& b) const {
+    // Asleep or just woken, its joint has not been solved (Bullet reports no force then).
+    if (b.riding_on < 0 || b.ride_awake_steps < 2) return false;
+    const btRigidBody& rb = *b.rb;
+    const btVector3 weight = rb.getGravity() / rb.getInvMass();  // the true weight
+    const btVector3 pull = b.ride_feedback.m_appliedForceBodyB + weight;
+    return pull.length() > least_friction * weight.length();
   }
 
   // The group of `id`, if it rides or carries, stops riding (the world changed around it).
@@ -615,11 +643,15 @@ struct PhysicsWorld::Impl {
       if (may_join(i) && only[static_cast<std::size_t>(i)] == gj) return;
       outside[static_cast<std::size_t>(i)] = outside[static_cast<std::size_t>(j)] = 1;
     });
-    // A group that touches anything outside stops riding.
+    // A group that touches anything outside stops riding, and so does one whose carrier
+    // accelerates a rider harder than the least friction in the scene could (the joint's force on
+    // it, less its weight, beyond mu times its weight): friction might no longer hold it there.
     std::vector<char>& group_out = ride_group_outside;
     group_out.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
-      if (outside[i]) group_out[static_cast<std::size_t>(group[i])] = 1;
+      Body& b = *bodies[i];
+      b.ride_awake_steps = b.rb->isActive() ? b.ride_awake_steps + 1 : 0;
+      if (outside[i] || ShakenLoose(b)) group_out[static_cast<std::size_t>(group[i])] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (group_out[i] && !RidersOf(static_cast<int>(i)).empty()) EndRides(static_cast<int>(i));
@@ -687,6 +719,7 @@ struct PhysicsWorld::Impl {
   std::vector<char> ride_group_outside;  // ...
   CollisionSettings cs;
   FrictionTable friction;
+  double least_friction = 0.0;  // the least coefficient of the table: riders are held by it
   double friction_scale = 1.0;
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher;

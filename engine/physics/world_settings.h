@@ -20,6 +20,11 @@ struct WorldSettings {
   // PhysicsWorldTest.APistonHangingOnAPinStaysPut). On a boss 0.06 in thick (tilted 0.016 rad) it
   // still creeps 0.004 in/s at 100 and 0.002 at 200; it settles at 400.
   int solver_iterations = 100;
+  // ... but they stop early once an iteration changes no velocity by more than this: in free
+  // motion a grip and a few resting contacts converge in a few iterations, and the rest of the 100
+  // cost 15% of a piston run's wall time. 4e-9 in/s is a millionth of the slowest creep the rest
+  // rule stops; where parts slide on each other the iterations never get there (docs/run.md).
+  double solver_converged_in_s = 4e-9;
   // Collision margin of every shape: 0.4% of the 0.0005 in radial clearance. Box and cylinder
   // margins lie inside their stated size; convex pieces are shrunk by it, so every shape keeps its
   // size. Margins round the edges: with 1e-5 in (2%) a peg 1.05 clearances off landed on the rim
@@ -75,8 +80,9 @@ struct WorldSettings {
   // A part that touches only a part held in the hand (or what rides on it) and stays within
   // rest_distance_in and rest_turn_rad of one pose relative to it for sleep_after_s rides with it,
   // joined rigidly, as static friction holds it, and does not collide with it, until anything of
-  // the group touches something else, the grip lets go or the part is moved. A rod hanging on a
-  // pin in a carried piston then costs a joint, not 300 manifolds of pieces touching.
+  // the group touches something else, the grip lets go, the part is moved or the joint pulls it
+  // (beyond its weight) harder than the scene's least friction coefficient times its weight. A rod
+  // hanging on a pin in a carried piston then costs a joint, not 300 manifolds of pieces touching.
   bool ride_with_carrier = true;
 };
 

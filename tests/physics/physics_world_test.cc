@@ -419,6 +419,36 @@ TEST(PhysicsWorldTest, APartRestingOnAHeldPartRidesWithIt) {
   EXPECT_LT((with.translation() - without.translation()).norm(), 1e-4);
 }
 
+// ... but not when the carrier is jerked harder than friction could hold it: 0.5 in in 0.1 s
+// peaks at 250 in/s^2, 0.64 g, against the scene's friction 0.3. The ride ends and the block
+// slides on the other.
+TEST(PhysicsWorldTest, ARiderShakenHarderThanFrictionHoldsLetsGo) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  const BodyId h = AddHolder(&w);
+  const BodyId lower =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
+  const BodyId upper =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(-0.05, 0, 1.3)));
+  w.SetCollisionEnabled(h, lower, false);
+  w.SetSleepAllowed(lower, false);
+  w.AddGrip(h, lower, RigidTransform(Eigen::Vector3d(0, 0, 1.0)), {100.0, 1.0});
+  StepFor(&w, 0.4);
+  ASSERT_TRUE(w.riding(upper));
+  const RigidTransform before = w.Pose(lower).inverse() * w.Pose(upper);
+  const long steps = std::lround(0.1 / w.settings().time_step_s);
+  bool let_go = false;
+  for (long i = 1; i <= steps; ++i) {
+    const double x =
+        0.25 * (1 - std::cos(kPi * static_cast<double>(i) / static_cast<double>(steps)));
+    w.SetPose(h, RigidTransform(Eigen::Vector3d(x, 0, 1.0)));
+    w.Step();
+    let_go = let_go || !w.riding(upper);
+  }
+  EXPECT_TRUE(let_go);
+  const RigidTransform after = w.Pose(lower).inverse() * w.Pose(upper);
+  EXPECT_GT((after.translation() - before.translation()).norm(), 1e-3);
+}
+
 // A part resting on a clamped (kinematic) part rides with it too, and may sleep there as it
 // would on any kinematic body: moving the carrier wakes it, and it follows.
 TEST(PhysicsWorldTest, ARiderOfAClampedPartFollowsItWhenItMoves) {
