@@ -329,6 +329,27 @@ TEST(PhysicsWorldTest, GripsSlipBeyondTheirFrictionLimit) {
   EXPECT_NEAR(slips.force_on_held_T.z(), 0.5 * weight, 0.02 * weight);
 }
 
+// A block held in a kinematic holder at (0, 0, 1) with another block resting on it, off the
+// finger; after 0.4 s, when the upper one has rested there long enough to ride.
+struct HeldStack {
+  BodyId holder;
+  BodyId lower;
+  BodyId upper;
+  JointId grip;
+};
+HeldStack HoldAStack(PhysicsWorld* w, double grip_limit_n) {
+  HeldStack s;
+  s.holder = AddHolder(w);
+  s.lower = w->AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
+  s.upper = w->AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(-0.05, 0, 1.3)));
+  w->SetCollisionEnabled(s.holder, s.lower, false);
+  w->SetSleepAllowed(s.lower, false);  // as the hand's island keeps it awake
+  s.grip = w->AddGrip(s.holder, s.lower, RigidTransform(Eigen::Vector3d(0, 0, 1.0)),
+                      {grip_limit_n, 1.0});
+  StepFor(w, 0.4);
+  return s;
+}
+
 // A part resting on a held part rides with it (WorldSettings::ride_with_carrier): joined rigidly
 // once it has stayed put on it for sleep_after_s, its weight still on the grip, its pieces no
 // longer touching the carrier's; anything of the two touching something else ends the ride, and
@@ -344,16 +365,11 @@ TEST(PhysicsWorldTest, APartRestingOnAHeldPartRidesWithIt) {
     ws.ride_with_carrier = ride;
     PhysicsWorld w(Scene(), ws);
     AddTable(&w);
-    const BodyId h = AddHolder(&w);
-    const BodyId lower =
-        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
-    const BodyId upper =
-        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(-0.05, 0, 1.3)));
-    w.SetCollisionEnabled(h, lower, false);
-    w.SetSleepAllowed(lower, false);  // as the hand's island keeps it awake
-    const JointId grip =
-        w.AddGrip(h, lower, RigidTransform(Eigen::Vector3d(0, 0, 1.0)), {10 * weight, 1.0});
-    StepFor(&w, 0.4);
+    const HeldStack held = HoldAStack(&w, 10 * weight);
+    const BodyId h = held.holder;
+    const BodyId lower = held.lower;
+    const BodyId upper = held.upper;
+    const JointId grip = held.grip;
     log->push_back("riding after rest: " + std::to_string(w.riding(upper)));
     log->push_back("stats riding: " + std::to_string(w.stats().riding));
     // Carried 0.5 in along x at 1 in/s, then lowered until the lower block lands on the table.
@@ -424,15 +440,10 @@ TEST(PhysicsWorldTest, APartRestingOnAHeldPartRidesWithIt) {
 // slides on the other.
 TEST(PhysicsWorldTest, ARiderShakenHarderThanFrictionHoldsLetsGo) {
   PhysicsWorld w(Scene(), WorldSettings{});
-  const BodyId h = AddHolder(&w);
-  const BodyId lower =
-      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
-  const BodyId upper =
-      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(-0.05, 0, 1.3)));
-  w.SetCollisionEnabled(h, lower, false);
-  w.SetSleepAllowed(lower, false);
-  w.AddGrip(h, lower, RigidTransform(Eigen::Vector3d(0, 0, 1.0)), {100.0, 1.0});
-  StepFor(&w, 0.4);
+  const HeldStack held = HoldAStack(&w, 100.0);
+  const BodyId h = held.holder;
+  const BodyId lower = held.lower;
+  const BodyId upper = held.upper;
   ASSERT_TRUE(w.riding(upper));
   const RigidTransform before = w.Pose(lower).inverse() * w.Pose(upper);
   const long steps = std::lround(0.1 / w.settings().time_step_s);
