@@ -22,8 +22,9 @@ struct WorldSettings {
   int solver_iterations = 100;
   // ... but they stop early once an iteration changes no velocity by more than this: in free
   // motion a grip and a few resting contacts converge in a few iterations, and the rest of the 100
-  // cost 15% of a piston run's wall time. 4e-9 in/s is a millionth of the slowest creep the rest
-  // rule stops; where parts slide on each other the iterations never get there (docs/run.md).
+  // cost 15% of a piston run's wall time. 4e-9 in/s is a hundred-thousandth of the slowest creep
+  // measured above (0.0006 in/s); where parts slide on each other the iterations never get there
+  // (docs/run.md).
   double solver_converged_in_s = 4e-9;
   // Collision margin of every shape: 0.4% of the 0.0005 in radial clearance. Box and cylinder
   // margins lie inside their stated size; convex pieces are shrunk by it, so every shape keeps its
@@ -77,7 +78,8 @@ struct WorldSettings {
   // walks along the pin 0.004 in/s (0.06 in while the rod is fetched); a real one stays put.
   double rest_distance_in = 0.003;  // 0: off
   double rest_turn_rad = 0.01;
-  // A part that touches only a part held in the hand (or what rides on it) and stays within
+  // A part that touches only a part held in the hand or clamped in the vise (or what rides on it,
+  // or the hand holding it) and stays within
   // rest_distance_in and rest_turn_rad of one pose relative to it for sleep_after_s rides with it,
   // joined rigidly, as static friction holds it, and does not collide with it, until anything of
   // the group touches something else, the grip lets go, the part is moved or the joint pulls it

@@ -132,8 +132,8 @@ TEST_P(PistonFaultTest, IsCaughtByAGeneratedCheck) {
 // What each fault breaks, seed 1: the piston placed 0.05 in off in y (its declared uncertainty is
 // 0.02) meets the descending fingers; without the pin the fingers close on nothing; a grip a
 // twentieth as strong lets the piston slip in the hand, so the last push ends outside its range;
-// with five times the friction the first INSERT's MATE (the pin into the piston) stops at
-// Y -0.057, outside the range where its contact was predicted. (Before the solver stopped on
+// with five times the friction the first INSERT's MATE (the piston onto the clamped pin) stops
+// at Y -0.057, outside the range where its contact was predicted. (Before the solver stopped on
 // convergence, world_settings.h, the run went on to the push, which jammed short of its depth.)
 INSTANTIATE_TEST_SUITE_P(
     Faults, PistonFaultTest,
