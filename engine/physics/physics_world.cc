@@ -54,6 +54,7 @@ struct Body {
   // that holds this part to it, and the contacts it had there when the ride began. While riding
   // it does not collide with the carrier or with the carrier's other riders.
   int riding_on = -1;
+  int riders = 0;  // parts riding on this one
   std::unique_ptr<btFixedConstraint> ride;
   btJointFeedback ride_feedback;  // the joint's force on this part, last step
   int ride_awake_steps = 0;       // steps it has been awake in a row since its ride began
@@ -533,6 +534,7 @@ struct PhysicsWorld::Impl {
     b.ride->setJointFeedback(&b.ride_feedback);
     world.addConstraint(b.ride.get(), false);
     b.riding_on = carrier;
+    ++c.riders;
     b.ride_since = -1.0;
     b.ride_awake_steps = 0;
     SetRideCollisions(p, carrier, false);
@@ -553,8 +555,9 @@ struct PhysicsWorld::Impl {
 
   // Ends every ride on `carrier`: its riders collide again with it and with each other.
   void EndRides(int carrier) {
+    if (body(carrier).riders == 0) return;
     const std::vector<int> riders = RidersOf(carrier);
-    if (riders.empty()) return;
+    body(carrier).riders = 0;
     for (int p : riders) {
       Body& b = body(p);
       world.removeConstraint(b.ride.get());
@@ -612,7 +615,7 @@ struct PhysicsWorld::Impl {
     auto may_join = [&](int id) {
       const Body& b = body(id);
       return b.part >= 0 && b.kind == BodyKind::kDynamic && b.grips == 0 && b.may_sleep &&
-             group[static_cast<std::size_t>(id)] == id && RidersOf(id).empty();
+             group[static_cast<std::size_t>(id)] == id && b.riders == 0;
     };
     std::vector<int>& cluster = ride_cluster;
     cluster.resize(n);
@@ -654,7 +657,7 @@ struct PhysicsWorld::Impl {
       if (outside[i] || ShakenLoose(b)) group_out[static_cast<std::size_t>(group[i])] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      if (group_out[i] && !RidersOf(static_cast<int>(i)).empty()) EndRides(static_cast<int>(i));
+      if (group_out[i] && bodies[i]->riders > 0) EndRides(static_cast<int>(i));
     }
     const double reach = settings.rest_distance_in * kInch;
     for (std::size_t i = 0; i < n; ++i) {
