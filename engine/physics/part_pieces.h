@@ -87,17 +87,26 @@ std::vector<int> ChooseSides(const SceneModel& scene, const Part& part, double c
 // The feature a contact on a piece lies on: among the piece's surfaces (host or hole) that pass
 // within `tolerance` of the nearest one to the point, the one whose outward normal best matches the
 // contact's (`normal_C`: unit, pointing out of the piece towards what it touches). At an edge - a
-// pin on a hole's mouth - the normal decides between the hole's side and the host's end.
+// pin on a hole's mouth, a box's corner - the normal decides between the hole's side and the
+// host's end, or between the box's faces.
+//
+// "At an edge" is within kEdgeToleranceIn of it: a contact's point may lie that far off the face
+// its normal names. A speculative contact (up to the contact threshold, 2e-4 in, plus a step's
+// closing apart) of a box's corner edge on a wall had its point on the side face 2.2e-4 in from
+// the face pressed on the wall, with the wall's normal (the rod's bar on the piston's boss, seed
+// 3): with 2e-4 the side face was named, with this the pressed face is, as the planner predicts
+// it. Features are 0.015 in (a chamfer) and larger, so nowhere else does it choose.
+inline constexpr double kEdgeToleranceIn = 5e-4;
 struct PieceFeature {
   int component = -1;
   FeatureKind feature = FeatureKind::kCenter;
 };
 PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
                            const Eigen::Vector3d& p_C, const Eigen::Vector3d& normal_C,
-                           double tolerance = 2e-4);
+                           double tolerance = kEdgeToleranceIn);
 
 // The same for a box of half extents `half` (its six faces).
 FeatureKind ClassifyBoxPoint(const Eigen::Vector3d& half, const Eigen::Vector3d& p_B,
-                             const Eigen::Vector3d& normal_B, double tolerance = 2e-4);
+                             const Eigen::Vector3d& normal_B, double tolerance = kEdgeToleranceIn);
 
 }  // namespace lama::physics

@@ -222,6 +222,13 @@ TEST(DecomposeTest, ClassifiesBoxCornersByTheNormal) {
   EXPECT_EQ(ClassifyBoxPoint(half, corner, -Eigen::Vector3d::UnitY()), FeatureKind::kRight);
   EXPECT_EQ(ClassifyBoxPoint(half, Eigen::Vector3d(0, 0, 0.14), Eigen::Vector3d::UnitX()),
             FeatureKind::kTop);  // far from the other faces: the nearest wins
+  // A speculative corner contact of the rod's bar on the piston's boss (seed 3's push): its point
+  // on the RIGHT face, 2.2e-4 in from the BACK face pressed on the boss, with the boss's normal.
+  const Eigen::Vector3d bar(0.1, 0.1, 0.31);
+  const Eigen::Vector3d off_the_edge(-0.09978, -0.1, -0.194);
+  const Eigen::Vector3d boss_normal = Eigen::Vector3d(-1, -0.0025, 0).normalized();
+  EXPECT_EQ(ClassifyBoxPoint(bar, off_the_edge, boss_normal), FeatureKind::kBack);
+  EXPECT_EQ(ClassifyBoxPoint(bar, off_the_edge, boss_normal, 2e-4), FeatureKind::kRight);
 }
 
 }  // namespace
