@@ -160,13 +160,14 @@ class FrameProducer {
     forces_.push_back(
         render::ForceSample{w.time_s, w.reading.x, w.reading.y, w.reading.z, w.reading.r});
     // The close-up follows where something happens: a contact between moving things (not a part
-    // resting on the table or a fixture); a second after the last one, the finger tips.
+    // resting on the table or a fixture, or riding with what carries it); a second after the last
+    // one, the finger tips.
     bool seen = false;
     for (const ContactRecord& c : w.contacts) {
       auto fixed = [](const std::string& n) {
         return n.rfind("TABLE", 0) == 0 || n.rfind("FIXTURE", 0) == 0;
       };
-      if (fixed(c.a) || fixed(c.b)) continue;
+      if (c.riding || fixed(c.a) || fixed(c.b)) continue;
       focus_ = c.point_T;
       focus_time_s_ = w.time_s;
       seen = true;

@@ -965,8 +965,8 @@ WorldSnapshot SimulatedLittleRobot::Snapshot() const {
   }
   boxes("TABLE", RigidTransform(), {{"TABLE", {scene_.table.size, scene_.table.X_T_box()}}});
   const double dt = options_.world.time_step_s;
-  for (const Contact& c : world_->contacts()) {
-    if (c.normal_impulse_ns <= 0) continue;
+  auto add = [&](const Contact& c, bool riding) {
+    if (c.normal_impulse_ns <= 0) return;
     ContactRecord r;
     r.a = world_->SurfaceName(c.a);
     r.b = world_->SurfaceName(c.b);
@@ -974,8 +974,11 @@ WorldSnapshot SimulatedLittleRobot::Snapshot() const {
     r.normal_T = c.normal_T;
     r.force_n = c.normal_impulse_ns / dt;
     r.distance_in = c.distance_in;
+    r.riding = riding;
     s.contacts.push_back(std::move(r));
-  }
+  };
+  for (const Contact& c : world_->contacts()) add(c, false);
+  for (const Contact& c : world_->riding_contacts()) add(c, true);
   s.true_axes = TrueAxes();
   s.axis_readings = ReadAxes();
   s.true_forces = true_forces_;

@@ -29,6 +29,9 @@ struct ContactRecord {
   Eigen::Vector3d normal_T = Eigen::Vector3d::UnitZ();  // on b, towards a
   double force_n = 0.0;                                 // normal force over the step
   double distance_in = 0.0;
+  // A part riding with a carried part, where it rests on it: as when the ride began, carried with
+  // it since (docs/physics.md, riding).
+  bool riding = false;
 };
 
 struct WorldSnapshot {

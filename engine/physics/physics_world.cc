@@ -59,6 +59,7 @@ struct Body {
   btJointFeedback ride_feedback;  // the joint's force on this part, last step
   int ride_awake_steps = 0;       // steps it has been awake in a row since its ride began
   std::vector<Contact> ride_contacts;
+  btTransform ride_start = btTransform::getIdentity();  // its pose when they were taken
   // Where the part has stayed relative to `ride_carrier` since `ride_since` (negative: not
   // watched).
   int ride_carrier = -1;
@@ -542,6 +543,7 @@ struct PhysicsWorld::Impl {
     // The contacts it leaves behind (with the carrier and its other riders; the hand's go on)
     // are where it rests, for whoever asks what touched at the start of a motion.
     b.ride_contacts.clear();
+    b.ride_start = b.rb->getWorldTransform();
     const auto left = [&](int other) {
       return other == carrier || std::find(others.begin(), others.end(), other) != others.end();
     };
@@ -1092,7 +1094,15 @@ const std::vector<Contact>& PhysicsWorld::contacts() const { return impl_->conta
 std::vector<Contact> PhysicsWorld::riding_contacts() const {
   std::vector<Contact> out;
   for (const auto& b : impl_->bodies) {
-    out.insert(out.end(), b->ride_contacts.begin(), b->ride_contacts.end());
+    if (b->ride_contacts.empty()) continue;
+    // The rider and what it rests on have moved as one since: so have the contacts.
+    const btTransform moved = b->rb->getWorldTransform() * b->ride_start.inverse();
+    for (Contact c : b->ride_contacts) {
+      c.point_T = FromBtPoint(moved * ToBtPoint(c.point_T));
+      c.normal_T = FromBtDirection(moved.getBasis() * ToBtDirection(c.normal_T));
+      c.impulse_on_a_ns = FromBtDirection(moved.getBasis() * ToBtDirection(c.impulse_on_a_ns));
+      out.push_back(c);
+    }
   }
   return out;
 }

@@ -151,7 +151,9 @@ class PhysicsWorld {
   // Every contact point of the last step (including speculative ones, distance > 0).
   const std::vector<Contact>& contacts() const;
   // The contacts of the parts riding with a carried part (WorldSettings::ride_with_carrier) as
-  // they were when each ride began: they rest there, but are not among contacts() while riding.
+  // they were when each ride began, carried along with the rider since (their points and normals
+  // where it is now, their impulses those of then): they rest there, but are not among contacts()
+  // while riding.
   std::vector<Contact> riding_contacts() const;
   bool riding(BodyId body) const;
   // Contacts between two bodies now, without stepping (for set-up checks).

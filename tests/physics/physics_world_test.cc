@@ -395,6 +395,16 @@ TEST(PhysicsWorldTest, APartRestingOnAHeldPartRidesWithIt) {
         ++between;
     }
     log->push_back("contacts between them while carried: " + std::to_string(between > 0));
+    // Where the rider rests, carried with it: on the upper block's bottom face.
+    for (const Contact& c : w.riding_contacts()) {
+      const Eigen::Vector3d p_U = w.Pose(upper).inverse() * c.point_T;
+      EXPECT_NEAR(p_U.z(), -0.15, 1e-3);
+      EXPECT_LT(std::abs(p_U.x()), 0.25 + 1e-3);
+      EXPECT_NEAR((w.Pose(upper).rotation().transpose() * c.normal_T).z(),
+                  c.a.body == upper ? 1 : -1, 1e-3);
+    }
+    log->push_back("riding contacts while carried: " +
+                   std::to_string(!w.riding_contacts().empty()));
     double z = 1.0;
     bool touched = false;
     while (!touched && z > 0.0) {
@@ -424,13 +434,15 @@ TEST(PhysicsWorldTest, APartRestingOnAHeldPartRidesWithIt) {
       (std::vector<std::string>{
           "riding after rest: 1", "stats riding: 1", "grip force at rest / weights: 2.00",
           "grip force after / weights: 2.00", "contacts between them while carried: 0",
-          "riding once the lower block touches the table: 0", "contacts between them after: 1"}));
+          "riding contacts while carried: 1", "riding once the lower block touches the table: 0",
+          "contacts between them after: 1"}));
   EXPECT_EQ(
       not_riding,
       (std::vector<std::string>{
           "riding after rest: 0", "stats riding: 0", "grip force at rest / weights: 2.00",
           "grip force after / weights: 2.00", "contacts between them while carried: 1",
-          "riding once the lower block touches the table: 0", "contacts between them after: 1"}));
+          "riding contacts while carried: 0", "riding once the lower block touches the table: 0",
+          "contacts between them after: 1"}));
   // Where the upper block ends up is the same either way.
   EXPECT_LT((with.translation() - without.translation()).norm(), 1e-4);
 }
