@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "engine/common/error.h"
 #include "engine/common/text.h"
 #include "engine/common/units.h"
+#include "engine/spatial/box.h"
 #include "planner/feedback/contact_sampling.h"
 
 namespace lama::feedback {
@@ -1027,16 +1029,41 @@ class Planner {
     // sits in its holder.
     const RelativeUncertainty& u = setup_.uncertainty;
     const double accuracy = scenario_.robot.axis(Axis::kX).accuracy;
+    // A part hanging on the clamped peg is turned on it by the clearance (TiltOnClampedPin), about
+    // a level line across the peg: its faces stand off their nominal place along the fit by up to
+    // the turn times their height above or below the peg's axis (its bounding box's).
+    const auto swing = [&](const std::string& part_name) {
+      const int part = scenario_.scene.FindPart(part_name);
+      if (part < 0 || part_name == Fixed().part_name) return 0.0;
+      const std::optional<HangingTilt> tilt = TiltOnClampedPin(scenario_.scene, part);
+      if (!tilt) return 0.0;
+      double height = 0.0;
+      for (const spatial::SpatialObject& o : sim_.world.objects()) {
+        if (o.part != part) continue;
+        for (const Eigen::Vector3d& p : spatial::Corners(o.Bounds()))
+          height = std::max(height, std::abs(p.z() - Fixed().X_WC.translation().z()));
+      }
+      return tilt->angle * height;
+    };
     const auto slack = [&](const PredictedContact& c) {
       if (!mated_) return Lateral();
-      return accuracy + u.moving_along + (c.world.part == Fixed().part_name ? u.fixed_along : 0.0);
+      return accuracy + u.moving_along + (c.world.part == Fixed().part_name ? u.fixed_along : 0.0) +
+             swing(c.world.part);
     };
     for (PredictedContact& c : all)
       c.axis_range = c.axis_range.Dilated(slack(c) - sim_.sampling.lateral);
     if (!all.empty()) {
       const PredictedContact& stop = all.front();
       const double E = slack(stop);
-      if (!fits.Contains(stop.axis_range.lo) || !fits.Contains(stop.axis_range.hi))
+      // A stop on a part that only hangs on the fixed peg gives way before the guard's force
+      // (below): the push then ends by position, so FITS-IN is asked of its end, not of where
+      // the hanging part's turn on the peg lets the stop be met first.
+      const int other = scenario_.scene.FindPart(stop.world.part);
+      const std::optional<SlidingResistance> slides = HangingResistance(scenario_, other, Fixed());
+      const double guard = scenario_.robot.Parameter("inserting-force").value_or(0.0);
+      const bool gives_way = slides && slides->force_n < guard;
+      const double turn = gives_way ? swing(stop.world.part) : 0.0;
+      if (!fits.Contains(stop.axis_range.lo + turn) || !fits.Contains(stop.axis_range.hi - turn))
         throw InfeasibleError(fmt::format(
             "{}: {}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in "
             "[{}, {}]",
@@ -1059,24 +1086,27 @@ class Planner {
           "{}]): that contact is the goal; the motion may go {:.4g} past it{}",
           stop.moving.ToString(), met, Num(stop.axis_range.lo), Num(stop.axis_range.hi),
           Num(fits.lo), Num(fits.hi), E,
-          mated_ ? fmt::format(" (x accuracy {:.4g} + [{}] in the hand along the fit {:.4g}{})",
-                               accuracy, Moving().part_name, u.moving_along,
-                               stop.world.part == Fixed().part_name
-                                   ? fmt::format(" + [{}] in its holder {:.4g}", Fixed().part_name,
-                                                 u.fixed_along)
-                                   : std::string())
+          mated_ ? fmt::format(
+                       " (x accuracy {:.4g} + [{}] in the hand along the fit {:.4g}{}{})", accuracy,
+                       Moving().part_name, u.moving_along,
+                       stop.world.part == Fixed().part_name
+                           ? fmt::format(" + [{}] in its holder {:.4g}", Fixed().part_name,
+                                         u.fixed_along)
+                           : std::string(),
+                       swing(stop.world.part) > 0
+                           ? fmt::format(" + [{}]'s turn hanging on [{}] {:.4g}", stop.world.part,
+                                         Fixed().part_name, swing(stop.world.part))
+                           : std::string())
                  : std::string()));
       m.must_contact = true;
       m.expected_termination = "FORCE";
       // A stop on a part that only hangs on the fixed peg gives way before the guard's force:
       // the push then ends by position, where FITS-IN holds whether it touched or not.
-      const int other = scenario_.scene.FindPart(stop.world.part);
-      const std::optional<SlidingResistance> slides = HangingResistance(scenario_, other, Fixed());
-      const double guard = scenario_.robot.Parameter("inserting-force").value_or(0.0);
-      if (slides && slides->force_n < guard) {
+      if (gives_way) {
         // It goes as far as for the hand's nominal hold: where the held part sits in the hand
         // only moves where it touches, either way; farther, it would push the hanging part on.
-        if (mated_) m.end = stop.axis_range.hi - u.moving_along + accuracy;
+        // (Its turn on the peg, in the range, is not room to push it farther.)
+        if (mated_) m.end = stop.axis_range.hi - turn - u.moving_along + accuracy;
         if (!fits.Contains(m.end))
           throw InfeasibleError(fmt::format(
               "{}: {}: {}, less than the inserting force {:.3g} N, and the push's end {} is "
@@ -1087,16 +1117,20 @@ class Planner {
         // Pushed ahead (the fit's friction drags it before the stop meets it, or the stop turns
         // it as it presses), that part meets the stop later than it stands: its contacts may
         // begin anywhere up to the push's end.
+        // (None begins after it ends: the hanging part's turn widened the range past the end.)
         for (PredictedContact& c : m.contacts) {
-          if (c.role == ContactRole::kDesired)
-            c.axis_range = c.axis_range.Hull(Interval(m.end, m.end));
+          if (c.role != ContactRole::kDesired) continue;
+          c.axis_range = c.axis_range.Hull(Interval(m.end, m.end));
+          c.axis_range.hi = m.end;
         }
         // ... or, where that part holds after all (its static friction on the peg, seen once in
         // 200 piston trials: the rod stalled 0.004 in short, pressing it with 4 N), by TIME on it,
         // inside FITS-IN too; stalled before that contact can begin, it jammed.
         m.expected_termination = "POSITION|TIME";
         const double res = scenario_.robot.axis(Axis::kX).resolution;
-        const double short_of = stop.axis_range.lo - 2 * res;
+        // (Nor short of where FITS-IN holds, which the hanging part's turn may put the contact
+        // before.)
+        const double short_of = std::max(stop.axis_range.lo - 2 * res, fits.lo);
         m.after.push_back(fmt::format(
             "(COND ((< (GETMF 'XPOS) {}) (ERROR \"{}: stuck short of the fit\" (GETMF 'XPOS))))",
             Num(short_of), e.Label()));
@@ -1104,7 +1138,8 @@ class Planner {
             "{}, less than the inserting force {:.3g} N: {} may push it along, so the push ends "
             "by position at {} (FITS-IN holds there), touching or not (where it touches, from "
             "the contact's range to the end), or by TIME on it where it holds; a reading short "
-            "of {} (the contact's range less two resolution steps) means it jammed",
+            "of {} (the contact's range less two resolution steps, or FITS-IN's start) means it "
+            "jammed",
             slides->explanation, guard, stop.moving.ToString(), Num(m.end), Num(short_of)));
       }
     } else {

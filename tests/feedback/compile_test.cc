@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -942,6 +943,39 @@ TEST(FeedbackPickPlaceTest, ThePushSquaresThePistonHeldTilted) {
     return range[1].get<double>() - range[0].get<double>();
   };
   EXPECT_NEAR(width(loose) - width(m), (2 * 0.0007 / 0.06 - 2 * 0.0005 / 0.06) * 0.418, 2e-4);
+}
+
+// The rod's last push ends on the piston's boss; the piston hangs on the clamped pin, turned on
+// it by the clearance over the boss it bears on (2 x 0.0005 / 0.06 rad), so the boss's face
+// stands off its nominal place along the pin by up to that turn times its height from the pin's
+// axis (the piston's crown, 0.30 in above it): the push's range begins that much sooner (it ends
+// with the push). A looser pin (0.0007 in) turns it more, and the range begins sooner by the
+// difference (within 5e-4: the simulated range itself moves by 2e-4 with the fit).
+TEST(FeedbackPickPlaceTest, TheRodsPushAllowsForThePistonsTurnOnThePin) {
+  auto bar_on_boss = [](const CompileResult& r) {
+    for (const nlohmann::json& op : r.predictions.at("operations"))
+      for (const nlohmann::json& m : op.at("motions")) {
+        if (m.at("label") != "INSERT/DO/PEG-IN-HOLE/INSERT/PUSH-INTO/PUSH" ||
+            m.at("plan_step").at("form").get<std::string>().find("ROD") == std::string::npos)
+          continue;
+        for (const nlohmann::json& c : m.at("contacts")) {
+          if (c.at("moving") == "PISTON-ROD/BAR/BACK" && c.at("world") == "PISTON/CAVITY-BOX/FRONT")
+            return std::optional<spatial::Interval>(spatial::Interval(
+                c.at("axis_range")[0].get<double>(), c.at("axis_range")[1].get<double>()));
+        }
+      }
+    return std::optional<spatial::Interval>();
+  };
+  const CompileResult nominal = CompileFile(Src("scenarios/piston_assembly.yaml"));
+  const CompileResult loose = CompileFile(VariantScenario(
+      "loose_pin_push", {{"radius: 0.0805      # [T]", "radius: 0.0803      # [T]"}},
+      "piston_assembly.yaml"));
+  const std::optional<spatial::Interval> a = bar_on_boss(nominal);
+  const std::optional<spatial::Interval> b = bar_on_boss(loose);
+  ASSERT_TRUE(a && b);
+  EXPECT_NE(nominal.program.find("[PISTON]'s turn hanging on [PISTON-PIN] 0.005"),
+            std::string::npos);
+  EXPECT_NEAR(a->lo - b->lo, (2 * 0.0007 / 0.06 - 2 * 0.0005 / 0.06) * 0.30, 5e-4);
 }
 
 TEST(FeedbackPickPlaceTest, ThePistonPlanOfFig18Compiles) {
