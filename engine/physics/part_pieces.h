@@ -95,7 +95,9 @@ std::vector<int> ChooseSides(const SceneModel& scene, const Part& part, double c
 // closing apart) of a box's corner edge on a wall had its point on the side face 2.2e-4 in from
 // the face pressed on the wall, with the wall's normal (the rod's bar on the piston's boss, seed
 // 3): with 2e-4 the side face was named, with this the pressed face is, as the planner predicts
-// it. Features are 0.015 in (a chamfer) and larger, so nowhere else does it choose.
+// it. Features are 0.015 in (a chamfer) and larger, so only a point at an edge has a choice; the
+// normal also names other edge contacts better with it (a pin lying on the table: its SIDE at
+// the rim of its end, which was its TOP).
 inline constexpr double kEdgeToleranceIn = 5e-4;
 struct PieceFeature {
   int component = -1;
