@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "engine/common/error.h"
@@ -1032,7 +1033,11 @@ class Planner {
     // A part hanging on the clamped peg is turned on it by the clearance (TiltOnClampedPin), about
     // a level line across the peg: its faces stand off their nominal place along the fit by up to
     // the turn times their height above or below the peg's axis (its bounding box's).
+    // Once per part: every contact with it asks.
+    std::map<std::string, double> swings;
     const auto swing = [&](const std::string& part_name) {
+      const auto [it, fresh] = swings.try_emplace(part_name, 0.0);
+      if (!fresh) return it->second;
       const int part = scenario_.scene.FindPart(part_name);
       if (part < 0 || part_name == Fixed().part_name) return 0.0;
       const std::optional<HangingTilt> tilt = TiltOnClampedPin(scenario_.scene, part);
@@ -1043,7 +1048,8 @@ class Planner {
         for (const Eigen::Vector3d& p : spatial::Corners(o.Bounds()))
           height = std::max(height, std::abs(p.z() - Fixed().X_WC.translation().z()));
       }
-      return tilt->angle * height;
+      it->second = tilt->angle * height;
+      return it->second;
     };
     const auto slack = [&](const PredictedContact& c) {
       if (!mated_) return Lateral();
@@ -1095,7 +1101,7 @@ class Planner {
                            : std::string(),
                        swing(stop.world.part) > 0
                            ? fmt::format(" + [{}]'s turn hanging on [{}] {:.4g}", stop.world.part,
-                                         Fixed().part_name, swing(stop.world.part))
+                                         Fixed().part_name, swings.at(stop.world.part))
                            : std::string())
                  : std::string()));
       m.must_contact = true;
