@@ -79,6 +79,7 @@ bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
   const ShapeTag* ta = TagOf(a);
   const ShapeTag* tb = TagOf(b);
   if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return true;
+  ++ta->settings->piece_pairs;
   if (ta->ignore_body == tb->body || tb->ignore_body == ta->body) return false;
   return !SeparatedByPlaneOf(*ta, b, *tb) && !SeparatedByPlaneOf(*tb, a, *ta);
 }

@@ -304,12 +304,16 @@ struct PhysicsWorld::Impl {
   // Parts may sleep, and so may kinematic bodies (a clamped part, the jaws, the hand) when they
   // have not moved for sleep_after_s: Bullet wakes every dynamic body touching an awake kinematic
   // one each step, so nothing resting on them could sleep otherwise. Moving one wakes it and its
-  // neighbours (SetPose, SetBoxPose). Dynamic box bodies never sleep.
+  // neighbours (SetPose, SetBoxPose). Dynamic box bodies never sleep. Static bodies (the table,
+  // the pedestal, fixtures) are put to sleep, as Bullet's addRigidBody would: Bullet tests a pair
+  // each step unless both are asleep, and the rod lying on the table cost 7.5 us a step.
   void SetActivation(Body& b) {
     if ((b.part >= 0 && b.kind == BodyKind::kDynamic && b.may_sleep) ||
         b.kind == BodyKind::kKinematic) {
       b.rb->forceActivationState(ACTIVE_TAG);
       b.rb->activate(true);
+    } else if (b.kind == BodyKind::kStatic) {
+      b.rb->forceActivationState(ISLAND_SLEEPING);
     } else {
       b.rb->forceActivationState(DISABLE_DEACTIVATION);
     }
@@ -1083,6 +1087,7 @@ PhysicsWorld::Stats PhysicsWorld::stats() const {
   s.points = static_cast<int>(impl_->contacts.size());
   s.exact_pairs = impl_->cs.exact_pairs;
   s.gjk_pairs = impl_->cs.gjk_pairs;
+  s.piece_pairs = impl_->cs.piece_pairs;
   for (const auto& b : impl_->bodies) s.riding += b->riding_on >= 0 ? 1 : 0;
   for (auto& b : impl_->bodies)
     if (b->rb->isActive() && !b->rb->isStaticObject()) ++s.awake;

@@ -30,9 +30,11 @@ struct CollisionSettings {
   double exact_max_tilt = 0.25;       // rad: beyond it a pin is left to GJK
   double exact_edge_tolerance = 0.0;  // penetration at a face's edge that still counts as inside
   double time_step = 0.0;
-  // Pair evaluations by the exact contact and by GJK (the fallback), for the benchmark.
+  // Pair evaluations by the exact contact and by GJK (the fallback), for the benchmark, and the
+  // pairs of compound pieces the collision filter was asked about (collision_hooks.h).
   mutable long exact_pairs = 0;
   mutable long gjk_pairs = 0;
+  mutable long piece_pairs = 0;
 };
 
 struct ShapeTag {

@@ -234,6 +234,23 @@ TEST(PhysicsWorldTest, PartsThatTouchRestTogether) {
   EXPECT_FALSE(upper);
 }
 
+// A part asleep on the table costs the narrow phase nothing: static bodies sleep too, and Bullet
+// tests a pair only while one of the two is awake. (Kept awake, the table was tested against each
+// part sleeping on it every step: the rod of the piston assembly cost 7.5 us a step.)
+TEST(PhysicsWorldTest, APartAsleepOnTheTableIsNotTestedAgainstIt) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  AddTable(&w);
+  const BodyId block =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
+  StepFor(&w, 1.0);
+  ASSERT_TRUE(w.asleep(block));
+  const long pairs = w.stats().piece_pairs;
+  EXPECT_GT(pairs, 0);  // it was tested while it settled
+  StepFor(&w, 0.5);
+  EXPECT_EQ(w.stats().piece_pairs, pairs);
+  EXPECT_GT(w.stats().manifolds, 0);  // its contact with the table is kept
+}
+
 // The pin pushed along the piston's pin-hole from the near boss across the cavity with `force_n`
 // for half a second: how far its leading end gets, along the hole from its center (the far boss's
 // cavity mouth is at -0.2345, its bore beyond). A free pin so pushed that enters the bore runs on
