@@ -533,6 +533,7 @@ struct PhysicsWorld::Impl {
     b.rb->setLinearVelocity(c.rb->getVelocityInLocalPoint(b.rb->getCenterOfMassPosition() -
                                                           c.rb->getCenterOfMassPosition()));
     b.rb->setAngularVelocity(c.rb->getAngularVelocity());
+    b.ride->setOverrideNumSolverIterations(settings.ride_solver_iterations);
     b.ride->enableFeedback(true);
     b.ride_feedback = btJointFeedback();
     b.ride_feedback.m_appliedForceBodyB = -b.rb->getGravity() / b.rb->getInvMass();  // its weight

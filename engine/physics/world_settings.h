@@ -86,6 +86,12 @@ struct WorldSettings {
   // (beyond its weight) harder than the scene's least friction coefficient times its weight. A rod
   // hanging on a pin in a carried piston then costs a joint, not 300 manifolds of pieces touching.
   bool ride_with_carrier = true;
+  // ... and its joint is solved in the first this many of the solver's iterations only. It stands
+  // for static friction between resting parts, and a rider keeps its place on its carrier within
+  // 1e-4 in over a carry with 10 as with 100 (PhysicsWorldTest.APartRestingOnAHeldPartRidesWithIt).
+  // With all 100, the chain of the carried assembly (hand, grip, piston, pin, rod) never met the
+  // convergence test above, and carrying it cost 36 us a step; with 10, 15 us.
+  int ride_solver_iterations = 10;
 };
 
 }  // namespace lama::physics
