@@ -1087,11 +1087,8 @@ class Planner {
             c.axis_range.lo == stop.axis_range.lo && c.axis_range.hi == stop.axis_range.hi)
           met += (met.empty() ? "" : ", ") + c.world.ToString();
       }
-      m.explain.push_back(fmt::format(
-          "the push ends when {} meets {} at x in [{}, {}], where FITS-IN holds (center in [{}, "
-          "{}]): that contact is the goal; the motion may go {:.4g} past it{}",
-          stop.moving.ToString(), met, Num(stop.axis_range.lo), Num(stop.axis_range.hi),
-          Num(fits.lo), Num(fits.hi), E,
+      // What the contact's range allows for, once mated.
+      const std::string allowed =
           mated_ ? fmt::format(
                        " (x accuracy {:.4g} + [{}] in the hand along the fit {:.4g}{}{})", accuracy,
                        Moving().part_name, u.moving_along,
@@ -1103,7 +1100,13 @@ class Planner {
                            ? fmt::format(" + [{}]'s turn hanging on [{}] {:.4g}", stop.world.part,
                                          Fixed().part_name, swings.at(stop.world.part))
                            : std::string())
-                 : std::string()));
+                 : std::string();
+      if (!gives_way)
+        m.explain.push_back(fmt::format(
+            "the push ends when {} meets {} at x in [{}, {}], where FITS-IN holds (center in [{}, "
+            "{}]): that contact is the goal; the motion may go {:.4g} past it{}",
+            stop.moving.ToString(), met, Num(stop.axis_range.lo), Num(stop.axis_range.hi),
+            Num(fits.lo), Num(fits.hi), E, allowed));
       m.must_contact = true;
       m.expected_termination = "FORCE";
       // A stop on a part that only hangs on the fixed peg gives way before the guard's force:
@@ -1113,6 +1116,11 @@ class Planner {
         // only moves where it touches, either way; farther, it would push the hanging part on.
         // (Its turn on the peg, in the range, is not room to push it farther.)
         if (mated_) m.end = stop.axis_range.hi - turn - u.moving_along + accuracy;
+        m.explain.push_back(fmt::format(
+            "the push is towards {} meeting {} at x in [{}, {}], its range widened by {:.4g}{}, "
+            "where FITS-IN holds (center in [{}, {}])",
+            stop.moving.ToString(), met, Num(std::min(stop.axis_range.lo, m.end)), Num(m.end), E,
+            allowed, Num(fits.lo), Num(fits.hi)));
         if (!fits.Contains(m.end))
           throw InfeasibleError(fmt::format(
               "{}: {}: {}, less than the inserting force {:.3g} N, and the push's end {} is "
