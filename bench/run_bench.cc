@@ -8,7 +8,11 @@
 //   BM_RodOnPinRun         the rod-on-pin force-feedback example
 //                          (scenarios/programs/rod_on_pin_force.llama)
 //
-// Each prints sim_s, wall_s, sim_per_wall (the realtime factor) and goal_met.
+// Each prints sim_s, wall_s, sim_per_wall (the realtime factor) and goal_met; and where the wall
+// time went: step_wall_s in the physics world's steps (Bullet and the world's own bookkeeping;
+// the rest is the simulated robot, the runtime and the validation), of it busy_wall_s in the
+// busy_steps that ended with more than 40 manifolds (parts sliding in each other's holes), and
+// us_per_other_step for the rest of the steps.
 //
 //   build/release/bench/run_bench
 #include <benchmark/benchmark.h>
@@ -59,13 +63,18 @@ RunRequest PistonRequest(const fs::path& dir) {
 
 // Runs `req` into `out` once per iteration (from an empty directory) and reports the means.
 void TimeRuns(benchmark::State& state, const RunRequest& req, const fs::path& out) {
-  double sim = 0, wall = 0;
+  double sim = 0, wall = 0, step_wall = 0, busy_wall = 0;
+  long steps = 0, busy = 0;
   bool goal = false;
   for (auto _ : state) {
     fs::remove_all(out);
     const RunOutcome o = lama::cli::ExecuteRun(req, out.string());
     sim += o.sim_time_s;
     wall += o.wall_time_s;
+    step_wall += o.step_wall_s;
+    busy_wall += o.busy_wall_s;
+    steps += o.steps;
+    busy += o.busy_steps;
     goal = o.goal_met.value_or(false);
     if (req.render.frames) state.counters["frames"] = o.frames;
   }
@@ -74,6 +83,11 @@ void TimeRuns(benchmark::State& state, const RunRequest& req, const fs::path& ou
   state.counters["wall_s"] = wall / n;
   state.counters["sim_per_wall"] = wall > 0 ? sim / wall : 0;
   state.counters["goal_met"] = goal ? 1 : 0;
+  state.counters["step_wall_s"] = step_wall / n;
+  state.counters["busy_steps"] = static_cast<double>(busy) / n;
+  state.counters["busy_wall_s"] = busy_wall / n;
+  state.counters["us_per_other_step"] =
+      steps > busy ? 1e6 * (step_wall - busy_wall) / static_cast<double>(steps - busy) : 0.0;
 }
 
 RunRequest WithVideo(RunRequest r) {

@@ -529,6 +529,13 @@ RunOutcome ExecuteRun(const RunRequest& req, const std::string& out_dir) {
   RunOutcome o;
   o.program = llama::RunProgram(*checked.program, tracked, params, &sink);
   o.sim_time_s = robot->TimeSeconds();
+  {
+    const physics::PhysicsWorld::Stats st = robot->world().stats();
+    o.steps = st.steps;
+    o.step_wall_s = st.step_wall_s;
+    o.busy_steps = st.busy_steps;
+    o.busy_wall_s = st.busy_wall_s;
+  }
   if (frames) o.frames = frames->Finish();
   if (!scenario.goal.empty()) {
     const GoalResult goal = EvaluateGoals(scenario.goal, scenario.scene, robot->PartPoses());

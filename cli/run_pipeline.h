@@ -71,6 +71,12 @@ struct RunOutcome {
   std::string trace_jsonl;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
+  // The simulator's steps and the wall time spent stepping its world, all and the busy ones
+  // (PhysicsWorld::Stats), for the benchmarks; none when the run had no simulator.
+  long steps = 0;
+  double step_wall_s = 0.0;
+  long busy_steps = 0;
+  double busy_wall_s = 0.0;
   int frames = 0;
   nlohmann::json result;  // result.json
   std::optional<render::ReportData> report;

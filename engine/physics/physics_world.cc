@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -744,6 +745,9 @@ struct PhysicsWorld::Impl {
   std::vector<Contact> contacts;
   double time = 0.0;
   long steps = 0;
+  double step_wall_s = 0.0;  // Stats
+  long busy_steps = 0;
+  double busy_wall_s = 0.0;
 };
 
 PhysicsWorld::PhysicsWorld(const SceneModel& scene, const WorldSettings& settings,
@@ -1050,6 +1054,7 @@ GripState PhysicsWorld::Grip(JointId joint) const {
 
 void PhysicsWorld::Step() {
   Impl& w = *impl_;
+  const auto started = std::chrono::steady_clock::now();
   // Contacts are made and kept within the pair's reach (ReachDistance): the threshold plus what the
   // two bodies can close in a step and a half; they are solved within the solver distance plus
   // twice that closing, so that an approaching contact is solved before it is reached while
@@ -1080,6 +1085,13 @@ void PhysicsWorld::Step() {
   w.CollectContacts();
   if (w.settings.ride_with_carrier) w.UpdateRides();
   ++w.steps;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  w.step_wall_s += wall;
+  if (w.dispatcher.getNumManifolds() > kBusyManifolds) {
+    ++w.busy_steps;
+    w.busy_wall_s += wall;
+  }
 }
 
 PhysicsWorld::Stats PhysicsWorld::stats() const {
@@ -1089,6 +1101,10 @@ PhysicsWorld::Stats PhysicsWorld::stats() const {
   s.exact_pairs = impl_->cs.exact_pairs;
   s.gjk_pairs = impl_->cs.gjk_pairs;
   s.piece_pairs = impl_->cs.piece_pairs;
+  s.steps = impl_->steps;
+  s.step_wall_s = impl_->step_wall_s;
+  s.busy_steps = impl_->busy_steps;
+  s.busy_wall_s = impl_->busy_wall_s;
   for (const auto& b : impl_->bodies) s.riding += b->riding_on >= 0 ? 1 : 0;
   for (auto& b : impl_->bodies)
     if (b->rb->isActive() && !b->rb->isStaticObject()) ++s.awake;

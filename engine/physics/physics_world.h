@@ -146,7 +146,15 @@ class PhysicsWorld {
     long piece_pairs = 0;  // pairs of pieces tested by the narrow phase, since the start
     int awake = 0;         // bodies awake (moving or kinematic, not asleep) after the last step
     int riding = 0;        // parts riding with a carried part now
+    // Steps since the start and the wall time spent in them (Step(), the whole of it), all and
+    // those that ended with more than kBusyManifolds manifolds: where parts slide in each other's
+    // holes (docs/run.md, Speed).
+    long steps = 0;
+    double step_wall_s = 0.0;
+    long busy_steps = 0;
+    double busy_wall_s = 0.0;
   };
+  static constexpr int kBusyManifolds = 40;
   Stats stats() const;
 
   // Every contact point of the last step (including speculative ones, distance > 0).

@@ -251,6 +251,20 @@ TEST(PhysicsWorldTest, APartAsleepOnTheTableIsNotTestedAgainstIt) {
   EXPECT_GT(w.stats().manifolds, 0);  // its contact with the table is kept
 }
 
+// The benchmarks' counters (bench/run_bench): every step counted and timed, none busy (a block on
+// the table has a manifold or two, not PhysicsWorld::kBusyManifolds).
+TEST(PhysicsWorldTest, StatsCountAndTimeEveryStep) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  AddTable(&w);
+  w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
+  StepFor(&w, 0.1);
+  const PhysicsWorld::Stats st = w.stats();
+  EXPECT_EQ(st.steps, w.step_count());
+  EXPECT_GT(st.step_wall_s, 0.0);
+  EXPECT_EQ(st.busy_steps, 0);
+  EXPECT_EQ(st.busy_wall_s, 0.0);
+}
+
 // The pin pushed along the piston's pin-hole from the near boss across the cavity with `force_n`
 // for half a second: how far its leading end gets, along the hole from its center (the far boss's
 // cavity mouth is at -0.2345, its bore beyond). A free pin so pushed that enters the bore runs on
