@@ -662,24 +662,28 @@ void SimulatedLittleRobot::Step(Motion* motion) {
     return t;
   };
   // A close that ended before the part gave no more way starts afresh next time.
-  if (!closing_g) g_seat_start_ = -1;
-  if (!closing_vg) vg_seat_start_ = -1;
+  if (!closing_g) g_seat_.start = -1;
+  if (!closing_vg) vg_seat_.start = -1;
   // Whether to take hold now; if so, `width` becomes the part's: the gap plus what the two sides
-  // pressed into it.
-  auto take_hold = [&](const Touch& t, double* seat_start, double* width) {
+  // pressed into it, but no more than it spanned when both first touched it (the deepest point of
+  // a side can overstate how far it pressed: a pad's end edge on the pin, docs/physics.md).
+  auto take_hold = [&](const Touch& t, Seat* seat, double* width) {
     if (t.part < 0) {
-      *seat_start = -1;
+      seat->start = -1;
       return false;
     }
-    if (*seat_start < 0) *seat_start = *width;
-    if (!t.seated && *seat_start - *width < kSeatTravelIn) return false;
-    *width += t.depth;
-    *seat_start = -1;
+    if (seat->start < 0) {
+      seat->start = *width;
+      seat->span = *width + t.depth;
+    }
+    if (!t.seated && seat->start - *width < kSeatTravelIn) return false;
+    *width = std::min(*width + t.depth, seat->span);
+    seat->start = -1;
     return true;
   };
   if (closing_g && held_part_ < 0) {
     const Touch t = closed_on(hand_, kFingerPlusBox, kFingerMinusBox);
-    if (take_hold(t, &g_seat_start_, &g_true_)) {
+    if (take_hold(t, &g_seat_, &g_true_)) {
       world_->SetBoxPose(hand_, kFingerPlusBox, robot_.hand.X_H_finger(+1, g_true_));
       world_->SetBoxPose(hand_, kFingerMinusBox, robot_.hand.X_H_finger(-1, g_true_));
       GripPart(t.part, g_true_);
@@ -688,7 +692,7 @@ void SimulatedLittleRobot::Step(Motion* motion) {
   }
   if (closing_vg && clamped_part_ < 0 && vise_ >= 0) {
     const Touch t = closed_on(vise_, kJawPlusBox, kJawMinusBox);
-    if (take_hold(t, &vg_seat_start_, &vg_true_)) {
+    if (take_hold(t, &vg_seat_, &vg_true_)) {
       const Vise& v = *scene_.vise;
       world_->SetBoxPose(vise_, kJawPlusBox, v.X_V_jaw(+1, vg_true_));
       world_->SetBoxPose(vise_, kJawMinusBox, v.X_V_jaw(-1, vg_true_));

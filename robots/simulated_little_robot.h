@@ -198,10 +198,15 @@ class SimulatedLittleRobot : public Robot, public GroundTruth {
   int clamped_part_ = -1;
   RigidTransform X_VP_clamped_;
 
-  // The fingers' (jaws') width when both first touched the part they are closing on; < 0: not
-  // touching both.
-  double g_seat_start_ = -1.0;
-  double vg_seat_start_ = -1.0;
+  // The fingers' (jaws') width when both first touched the part they are closing on (< 0: not
+  // touching both), and the width the part then spanned between them: that plus what they had
+  // pressed into it. Closing on, they only narrow it.
+  struct Seat {
+    double start = -1.0;
+    double span = 0.0;
+  };
+  Seat g_seat_;
+  Seat vg_seat_;
   std::vector<ObservedContact> last_contacts_;
   // The hand's (and held part's) contacts in the last steps of the previous motion, with the
   // time each was last seen: what a motion stopped by force at once was stopped by.

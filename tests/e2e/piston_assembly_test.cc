@@ -132,16 +132,19 @@ TEST_P(PistonFaultTest, IsCaughtByAGeneratedCheck) {
 // What each fault breaks, seed 1: the piston placed 0.05 in off in y (its declared uncertainty is
 // 0.02) meets the descending fingers; without the pin the fingers close on nothing; a grip a
 // twentieth as strong lets the piston slip in the hand, so the last push ends outside its range;
-// with five times the friction the first INSERT's MATE (the piston onto the clamped pin) stops
-// at Y -0.057, outside the range where its contact was predicted. (Before the solver stopped on
-// convergence, world_settings.h, the run went on to the push, which jammed short of its depth.)
+// with five times the friction the first INSERT's push (the piston onto the clamped pin) jams at
+// -0.133, short of its depth (-0.0445 within 0.007). Which check of that INSERT catches it is
+// marginal: before the grasp's width was bounded by the span at the first touch (2026-12-24) its
+// MATE stopped at Y -0.057, outside the range where its contact was predicted, and before the
+// solver stopped on convergence (world_settings.h) the push jammed, as now.
 INSTANTIATE_TEST_SUITE_P(
     Faults, PistonFaultTest,
     ::testing::Values(
         Fault{"offset:PISTON=0,0.05,0", "GRASP/PISTON/DESCEND touched something"},
         Fault{"missing:PISTON-PIN", "GRASP/PISTON-PIN: the fingers closed on nothing"},
         Fault{"grip:0.05", "PUSH-INTO/PISTON-PIN/PUSH touched outside"},
-        Fault{"friction:5", "INSERT/DO/PEG-IN-HOLE/MATE/MATE/CONTACT touched outside"}),
+        Fault{"friction:5",
+              "INSERT/DO/PEG-IN-HOLE/INSERT/PUSH-INTO/PUSH: stuck short of the depth"}),
     [](const ::testing::TestParamInfo<Fault>& param) {
       std::string name = param.param.inject;
       for (char& ch : name)

@@ -191,13 +191,12 @@ TEST(SimulatedRobotTest, GraspsThePinFromTheTableAndLetsItGo) {
   const int pin = r->scene().FindPart("PISTON-PIN");
   const RigidTransform X0 = r->PartPoses()[static_cast<std::size_t>(pin)];
   EXPECT_EQ(r->Grip().part, -1);
-  // Over the pin, fingers across it (rz 90 deg: H's x along T's y), open, 0.002 in along it
-  // from its middle. (Centred exactly on a pin placed exactly, the pinch is a knife-edge: once
-  // static bodies slept, the pads' deepest points in the step the grip was taken lay at their end
-  // edges, 0.0011 and 0.0016 in deep, and the seat read 0.163; any offset of the pin, 3e-5 in and
-  // more, reads 0.161: docs/physics.md, Grasping.)
+  // Over the pin, fingers across it (rz 90 deg: H's x along T's y), open. (Centred exactly on a
+  // pin placed exactly, the pads' deepest points in the step the grip is taken lie at their end
+  // edges, 0.0011 and 0.0016 in deep, and the seat read 0.163 until the width was bounded by the
+  // span when both pads first touched: docs/physics.md, Grasping.)
   MotionRequest over;
-  over.goals = {{Axis::kX, X0.translation().x() + 0.002},
+  over.goals = {{Axis::kX, X0.translation().x()},
                 {Axis::kY, X0.translation().y()},
                 {Axis::kRZ, kPi / 2},
                 {Axis::kG, 0.4}};
