@@ -59,6 +59,10 @@ struct Body {
   std::unique_ptr<btFixedConstraint> ride;
   btJointFeedback ride_feedback;  // the joint's force on this part, last step
   int ride_awake_steps = 0;       // steps it has been awake in a row since its ride began
+  // The joint's pull on it (ShakenLoose) over the last WorldSettings::shake_window_s, a ring.
+  std::vector<btVector3> pulls;
+  std::size_t pull_next = 0;
+  std::size_t pull_count = 0;
   std::vector<Contact> ride_contacts;
   btTransform ride_start = btTransform::getIdentity();  // its pose when they were taken
   // Where the part has stayed relative to `ride_carrier` since `ride_since` (negative: not
@@ -582,15 +586,31 @@ struct PhysicsWorld::Impl {
     }
   }
 
-  // Whether the joint holding a rider to its carrier pulls it harder than the least friction
-  // coefficient of the scene times its weight (beyond what its weight asks of it).
-  bool ShakenLoose(const Body& b) const {
+  // Whether the joint holding a rider to its carrier pulls it, on average over the last
+  // shake_window_s, harder than the least friction coefficient of the scene times its weight,
+  // beyond what its weight and `load` ask of it: the force (last step) of the free parts resting
+  // on it that wait to ride on the same carrier. Called once a step for each rider.
+  bool ShakenLoose(Body& b, const btVector3& load) {
     // Asleep or just woken, its joint has not been solved (Bullet reports no force then).
-    if (b.riding_on < 0 || b.ride_awake_steps < 2) return false;
+    if (b.riding_on < 0 || b.ride_awake_steps < 2) {
+      b.pull_count = 0;
+      return false;
+    }
     const btRigidBody& rb = *b.rb;
     const btVector3 weight = rb.getGravity() / rb.getInvMass();  // the true weight
-    const btVector3 pull = b.ride_feedback.m_appliedForceBodyB + weight;
-    return pull.length() > least_friction * weight.length();
+    const std::size_t window = static_cast<std::size_t>(
+        std::max(1L, std::lround(settings.shake_window_s / settings.time_step_s)));
+    if (b.pulls.size() != window) {
+      b.pulls.assign(window, btVector3(0, 0, 0));
+      b.pull_count = 0;
+    }
+    if (b.pull_count == 0) b.pull_next = 0;
+    b.pulls[b.pull_next] = b.ride_feedback.m_appliedForceBodyB + weight + load;
+    b.pull_next = (b.pull_next + 1) % window;
+    b.pull_count = std::min(b.pull_count + 1, window);
+    btVector3 sum(0, 0, 0);
+    for (std::size_t k = 0; k < b.pull_count; ++k) sum += b.pulls[k];
+    return sum.length() > least_friction * weight.length() * static_cast<double>(b.pull_count);
   }
 
   // The group of `id`, if it rides or carries, stops riding (the world changed around it).
@@ -656,13 +676,40 @@ struct PhysicsWorld::Impl {
     });
     // A group that touches anything outside stops riding, and so does one whose carrier
     // accelerates a rider harder than the least friction in the scene could (the joint's force on
-    // it, less its weight, beyond mu times its weight): friction might no longer hold it there.
+    // it, less its weight and the weight of the parts waiting on it, beyond mu times its weight):
+    // friction might no longer hold it there. A rod hanging on a riding pin loads the pin's joint
+    // with the rod's weight (1.1 times the pin's) until it rides too; that is no shaking.
+    std::vector<btVector3>& load = ride_load;
+    load.assign(n, btVector3(0, 0, 0));
+    for (int k = 0; k < nm; ++k) {
+      const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(k);
+      const int i = m->getBody0()->getUserIndex();
+      const int j = m->getBody1()->getUserIndex();
+      if (m->getNumContacts() == 0 || i < 0 || j < 0) continue;
+      const auto waits_on = [&](int p, int r) {  // p is free and waits to ride where r rides
+        return body(r).riding_on >= 0 && may_join(p) &&
+               only[static_cast<std::size_t>(p)] == group[static_cast<std::size_t>(r)];
+      };
+      const bool on_i = waits_on(j, i);
+      const bool on_j = waits_on(i, j);
+      if (!on_i && !on_j) continue;
+      btVector3 on_0(0, 0, 0);  // the impulse on body 0
+      for (int c = 0; c < m->getNumContacts(); ++c) {
+        const btManifoldPoint& cp = m->getContactPoint(c);
+        on_0 += cp.m_normalWorldOnB * cp.getAppliedImpulse() +
+                cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
+                cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2;
+      }
+      const btVector3 force = on_0 / settings.time_step_s;
+      if (on_i) load[static_cast<std::size_t>(i)] += force;
+      if (on_j) load[static_cast<std::size_t>(j)] -= force;
+    }
     std::vector<char>& group_out = ride_group_outside;
     group_out.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i) {
       Body& b = *bodies[i];
       b.ride_awake_steps = b.rb->isActive() ? b.ride_awake_steps + 1 : 0;
-      if (outside[i] || ShakenLoose(b)) group_out[static_cast<std::size_t>(group[i])] = 1;
+      if (outside[i] || ShakenLoose(b, load[i])) group_out[static_cast<std::size_t>(group[i])] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {
       if (group_out[i] && bodies[i]->riders > 0) EndRides(static_cast<int>(i));
@@ -728,6 +775,7 @@ struct PhysicsWorld::Impl {
   std::vector<int> ride_cluster;         // ...
   std::vector<int> ride_only;            // ...
   std::vector<char> ride_group_outside;  // ...
+  std::vector<btVector3> ride_load;      // ...
   CollisionSettings cs;
   FrictionTable friction;
   double least_friction = 0.0;  // the least coefficient of the table: riders are held by it

@@ -83,8 +83,9 @@ struct WorldSettings {
   // rest_distance_in and rest_turn_rad of one pose relative to it for sleep_after_s rides with it,
   // joined rigidly, as static friction holds it, and does not collide with it, until anything of
   // the group touches something else, the grip lets go, the part is moved or the joint pulls it
-  // (beyond its weight) harder than the scene's least friction coefficient times its weight. A rod
-  // hanging on a pin in a carried piston then costs a joint, not 300 manifolds of pieces touching.
+  // (beyond its weight and the weight of the free parts resting on it) harder than the scene's
+  // least friction coefficient times its weight. A rod hanging on a pin in a carried piston then
+  // costs a joint, not 300 manifolds of pieces touching.
   bool ride_with_carrier = true;
   // ... and its joint is solved in the first this many of the solver's iterations only. It stands
   // for static friction between resting parts, and a rider keeps its place on its carrier within
@@ -92,6 +93,15 @@ struct WorldSettings {
   // With all 100, the chain of the carried assembly (hand, grip, piston, pin, rod) never met the
   // convergence test above, and carrying it cost 36 us a step; with 10, 15 us.
   int ride_solver_iterations = 10;
+  // A ride ends when its joint pulls the rider harder than friction could hold it (see
+  // ride_with_carrier), judged on the pull averaged over this long. As a block is set down on a
+  // riding block, the rider's joint (solved in those 10 iterations) pulls 0.14, 0.33, 0.07 and
+  // 0.11 of its weight beyond the load in its first four steps, and below 0.01 from the seventh:
+  // a solver transient, not a shake; averaged over 5 ms it stays under 0.07 (the scene's friction
+  // is 0.3; PhysicsWorldTest.APartRestingOnARiderWaitsOnItWithoutShakingItLoose). The shakes the
+  // rule is for last tens of ms: the jerk of ARiderShakenHarderThanFrictionHoldsLetsGo is beyond
+  // friction for 34 ms at each end.
+  double shake_window_s = 0.005;
 };
 
 }  // namespace lama::physics

@@ -503,6 +503,38 @@ TEST(PhysicsWorldTest, ARiderShakenHarderThanFrictionHoldsLetsGo) {
   EXPECT_GT((after.translation() - before.translation()).norm(), 1e-3);
 }
 
+// ... and not when a free part rests on the rider: its weight on the rider's joint is a load
+// the rider carries, not a shake (a rod hanging on a pin that rides in a held piston, before the
+// rod rides too). The part rests there and rides in its turn; the rider rode throughout. Counted
+// as a shake, the third block's weight (one block's, against the scene's friction 0.3) ends the
+// ride at once. (A part dropped on it is another matter: landing from 0.002 in, the impact
+// reached the rider's joint, solved in 10 iterations only, as 0.4 of its weight.)
+TEST(PhysicsWorldTest, APartRestingOnARiderWaitsOnItWithoutShakingItLoose) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  const HeldStack held = HoldAStack(&w, 100.0);
+  ASSERT_TRUE(w.riding(held.upper));
+  // On the rider's top.
+  const BodyId top =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0.05, 0, 1.6)));
+  bool landed = false;
+  bool rode_throughout = true;
+  const long steps = std::lround(0.4 / w.settings().time_step_s);
+  for (long i = 0; i < steps; ++i) {
+    w.Step();
+    for (const Contact& c : w.contacts()) {
+      landed = landed || (c.a.body == top && c.b.body == held.upper && c.distance_in <= 0) ||
+               (c.b.body == top && c.a.body == held.upper && c.distance_in <= 0);
+    }
+    rode_throughout = rode_throughout && w.riding(held.upper);
+  }
+  EXPECT_TRUE(landed);
+  EXPECT_TRUE(rode_throughout);
+  EXPECT_TRUE(w.riding(top));
+  // Where it landed: 0.3 in above the rider, 0.1 in aside.
+  const RigidTransform on = w.Pose(held.upper).inverse() * w.Pose(top);
+  EXPECT_LT((on.translation() - Eigen::Vector3d(0.1, 0, 0.3)).norm(), 1e-3);
+}
+
 // A part resting on a clamped (kinematic) part rides with it too, and may sleep there as it
 // would on any kinematic body: moving the carrier wakes it, and it follows.
 TEST(PhysicsWorldTest, ARiderOfAClampedPartFollowsItWhenItMoves) {
