@@ -79,8 +79,9 @@ using PairSet = std::set<std::pair<std::string, std::string>>;
 
 // The objects that stand in contact (docs/predictions.md, "standing") in `state`: every two parts
 // joined by the fits made so far, the hand and the part it holds, the vise and the part it clamps,
-// the table and every part resting on it that the hand does not carry, the hand and every part
-// of its load that may swing onto it. Each pair sorted.
+// the table and every part resting on it that the hand does not carry, a fixture and every such
+// part its placement's uncertainty lets reach it, the hand and every part of its load that may
+// swing onto it. Each pair sorted.
 PairSet StandingPairs(const PlanState& state, const HandModel& hand) {
   PairSet pairs;
   auto add = [&](const std::string& a, const std::string& b) { pairs.insert(StandingPair(a, b)); };
@@ -93,6 +94,7 @@ PairSet StandingPairs(const PlanState& state, const HandModel& hand) {
   if (state.clamped >= 0) add("VISE", scene.part(state.clamped).name);
   for (const int p : PartsOnTable(state, false)) add("TABLE", scene.part(p).name);
   for (const int p : PartsSwingingOntoHand(state, hand)) add("HAND", scene.part(p).name);
+  for (const int p : PartsReachingFixtures(state)) add("FIXTURE", scene.part(p).name);
   return pairs;
 }
 

@@ -69,6 +69,20 @@ double WrapAngle(double a) {
 
 }  // namespace
 
+double PlacementToward(const SceneModel& scene, const spatial::ScenePoses& poses,
+                       const Placement& pl, const Eigen::Vector3d& d_W) {
+  // A held or clamped part is centered along its holder's closing direction (`across`); along its
+  // other axis a clamped part keeps what the hand that placed it knew (`along`); elsewhere in the
+  // plane its uncertainty is `position_radius`.
+  if (pl.frame == PlacementFrame::kTable) return pl.uncertainty.position_radius;
+  const Eigen::Matrix3d R = pl.frame == PlacementFrame::kHand
+                                ? poses.X_WH.rotation()
+                                : scene.vise->X_TV(poses.vise_angle).rotation();
+  const Eigen::Vector3d closing = pl.frame == PlacementFrame::kHand ? R.col(0) : R.col(1);
+  const Eigen::Vector3d other = pl.frame == PlacementFrame::kHand ? R.col(1) : R.col(0);
+  return pl.uncertainty.Toward(closing, other, d_W);
+}
+
 InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
                           const sexpr::Node& hole_ref) {
   const SceneModel& scene = scenario.scene;
@@ -123,17 +137,8 @@ InsertSetup ResolveInsert(const Scenario& scenario, const sexpr::Node& peg_ref,
   const PlacementUncertainty& u_peg = peg_pl->uncertainty;
   const PlacementUncertainty& u_hole = hole_pl->uncertainty;
   const double axis_xy = std::max(robot.axis(Axis::kX).accuracy, robot.axis(Axis::kY).accuracy);
-  // A held or clamped part is centered along its holder's closing direction (`across`); along its
-  // other axis a clamped part keeps what the hand that placed it knew (`along`); elsewhere in the
-  // plane its uncertainty is `position_radius`.
   auto toward = [&](const Placement& pl, const Eigen::Vector3d& d_W) {
-    if (pl.frame == PlacementFrame::kTable) return pl.uncertainty.position_radius;
-    const Eigen::Matrix3d R = pl.frame == PlacementFrame::kHand
-                                  ? poses.X_WH.rotation()
-                                  : scene.vise->X_TV(poses.vise_angle).rotation();
-    const Eigen::Vector3d closing = pl.frame == PlacementFrame::kHand ? R.col(0) : R.col(1);
-    const Eigen::Vector3d other = pl.frame == PlacementFrame::kHand ? R.col(1) : R.col(0);
-    return pl.uncertainty.Toward(closing, other, d_W);
+    return PlacementToward(scene, poses, pl, d_W);
   };
   const Eigen::Vector3d x_R = s.X_WR.rotation().col(0), y_R = s.X_WR.rotation().col(1);
   RelativeUncertainty& u = s.uncertainty;

@@ -84,6 +84,13 @@ struct InsertSetup {
 CylinderFeature ResolveCylinder(const SceneModel& scene, const spatial::ScenePoses& poses,
                                 const sexpr::Node& ref, bool want_hole);
 
+// The bound of `pl`'s position uncertainty along the horizontal unit direction `d_W` (W), at
+// `poses`: for a part held in the hand or clamped in the vise, `across` along the holder's closing
+// direction and `along` along its other axis where they are set (PlacementUncertainty::Toward);
+// elsewhere, and for a part on the table (or on another part), `position_radius`.
+double PlacementToward(const SceneModel& scene, const spatial::ScenePoses& poses,
+                       const Placement& pl, const Eigen::Vector3d& d_W);
+
 // Resolves `peg_ref` ([PART] or [PART COMPONENT], a cylinder) and `hole_ref` (a cylinder-hole) in
 // the scenario's scene at its nominal poses. Exactly one of the two parts must be held by the hand
 // (placed in HAND). Bad references are InputErrors at their location.

@@ -1051,10 +1051,20 @@ class Planner {
       it->second = tilt->angle * height;
       return it->second;
     };
+    // A third part (neither the held nor the fixed one: the piston the rod is pushed against) is
+    // where its own placement puts it, along the fit: the landing measured only the two parts
+    // against each other.
+    const spatial::ScenePoses poses = spatial::NominalScenePoses(scenario_.scene);
+    const auto placed = [&](const std::string& part_name) {
+      if (part_name == Fixed().part_name || part_name == Moving().part_name) return 0.0;
+      const int part = scenario_.scene.FindPart(part_name);
+      const Placement* pl = part < 0 ? nullptr : scenario_.scene.PlacementOf(part);
+      return pl == nullptr ? 0.0 : PlacementToward(scenario_.scene, poses, *pl, setup_.approach_W);
+    };
     const auto slack = [&](const PredictedContact& c) {
       if (!mated_) return Lateral();
       return accuracy + u.moving_along + (c.world.part == Fixed().part_name ? u.fixed_along : 0.0) +
-             swing(c.world.part);
+             placed(c.world.part) + swing(c.world.part);
     };
     for (PredictedContact& c : all)
       c.axis_range = c.axis_range.Dilated(slack(c) - sim_.sampling.lateral);
@@ -1062,14 +1072,17 @@ class Planner {
       const PredictedContact& stop = all.front();
       const double E = slack(stop);
       // A stop on a part that only hangs on the fixed peg gives way before the guard's force
-      // (below): the push then ends by position, so FITS-IN is asked of its end, not of where
-      // the hanging part's turn on the peg lets the stop be met first.
+      // (below): the push then ends by position, so FITS-IN is asked of its end, not of
+      // where the hanging part's turn on the peg and its placement let the stop be met first.
       const int other = scenario_.scene.FindPart(stop.world.part);
       const std::optional<SlidingResistance> slides = HangingResistance(scenario_, other, Fixed());
       const double guard = scenario_.robot.Parameter("inserting-force").value_or(0.0);
       const bool gives_way = slides && slides->force_n < guard;
-      const double turn = gives_way ? swing(stop.world.part) : 0.0;
-      if (!fits.Contains(stop.axis_range.lo + turn) || !fits.Contains(stop.axis_range.hi - turn))
+      // What the range allows for where it hangs: its turn on the peg and its placement along the
+      // fit.
+      const double hanging = gives_way ? swing(stop.world.part) + placed(stop.world.part) : 0.0;
+      if (!fits.Contains(stop.axis_range.lo + hanging) ||
+          !fits.Contains(stop.axis_range.hi - hanging))
         throw InfeasibleError(fmt::format(
             "{}: {}: {} meets {} at x in [{}, {}], where (FITS-IN PEG HOLE) needs the center in "
             "[{}, {}]",
@@ -1089,18 +1102,23 @@ class Planner {
       }
       // What the contact's range allows for, once mated.
       const std::string allowed =
-          mated_ ? fmt::format(
-                       " (x accuracy {:.4g} + [{}] in the hand along the fit {:.4g}{}{})", accuracy,
-                       Moving().part_name, u.moving_along,
-                       stop.world.part == Fixed().part_name
-                           ? fmt::format(" + [{}] in its holder {:.4g}", Fixed().part_name,
-                                         u.fixed_along)
-                           : std::string(),
-                       swing(stop.world.part) > 0
-                           ? fmt::format(" + [{}]'s turn hanging on [{}] {:.4g}", stop.world.part,
-                                         Fixed().part_name, swings.at(stop.world.part))
-                           : std::string())
-                 : std::string();
+          mated_
+              ? fmt::format(
+                    " (x accuracy {:.4g} + [{}] in the hand along the fit {:.4g}{}{})", accuracy,
+                    Moving().part_name, u.moving_along,
+                    stop.world.part == Fixed().part_name
+                        ? fmt::format(" + [{}] in its holder {:.4g}", Fixed().part_name,
+                                      u.fixed_along)
+                        : std::string(),
+                    std::string(placed(stop.world.part) > 0
+                                    ? fmt::format(" + [{}]'s placement along the fit {:.4g}",
+                                                  stop.world.part, placed(stop.world.part))
+                                    : std::string()) +
+                        (swing(stop.world.part) > 0
+                             ? fmt::format(" + [{}]'s turn hanging on [{}] {:.4g}", stop.world.part,
+                                           Fixed().part_name, swings.at(stop.world.part))
+                             : std::string()))
+              : std::string();
       if (!gives_way)
         m.explain.push_back(fmt::format(
             "the push ends when {} meets {} at x in [{}, {}], where FITS-IN holds (center in [{}, "
@@ -1114,8 +1132,8 @@ class Planner {
       if (gives_way) {
         // It goes as far as for the hand's nominal hold: where the held part sits in the hand
         // only moves where it touches, either way; farther, it would push the hanging part on.
-        // (Its turn on the peg, in the range, is not room to push it farther.)
-        if (mated_) m.end = stop.axis_range.hi - turn - u.moving_along + accuracy;
+        // (Its turn on the peg and its placement, in the range, are not room to push it farther.)
+        if (mated_) m.end = stop.axis_range.hi - hanging - u.moving_along + accuracy;
         m.explain.push_back(fmt::format(
             "the push is towards {} meeting {} at x in [{}, {}], its range widened by {:.4g}{}, "
             "where FITS-IN holds (center in [{}, {}])",

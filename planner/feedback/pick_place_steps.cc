@@ -313,6 +313,38 @@ std::vector<int> PartsOnTable(const PlanState& state, bool held_too) {
   return out;
 }
 
+std::vector<int> PartsReachingFixtures(const PlanState& state) {
+  std::vector<int> out;
+  const SceneModel& scene = state.scene;
+  std::vector<spatial::Box3> fixtures;
+  for (const Fixture& f : scene.fixtures) {
+    fixtures.push_back(
+        spatial::BoxObject(f.name, spatial::ObjectKind::kFixture, f.size, f.X_TF).Bounds());
+  }
+  if (fixtures.empty()) return out;
+  const spatial::ScenePoses poses = spatial::NominalScenePoses(scene);
+  for (const int p : PartsOnTable(state, false)) {
+    const Placement* pl = scene.PlacementOf(p);
+    if (pl == nullptr) continue;
+    const RigidTransform& X_WP = poses.X_WP[static_cast<std::size_t>(p)];
+    bool reaches = false;
+    for (const spatial::Solid& s : spatial::PartObject(scene.part(p), X_WP, p).solids) {
+      double arm = 0.0;  // the farthest corner from the part's origin, in xy
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector2d corner((c & 1) ? s.aabb_W.hi.x() : s.aabb_W.lo.x(),
+                                     (c & 2) ? s.aabb_W.hi.y() : s.aabb_W.lo.y());
+        arm = std::max(arm, (corner - X_WP.translation().head<2>()).norm());
+      }
+      const double r = pl->uncertainty.position_radius + arm * std::sin(pl->uncertainty.angle);
+      const Eigen::Vector3d grow(r, r, pl->uncertainty.z);
+      const spatial::Box3 grown(s.aabb_W.lo - grow, s.aabb_W.hi + grow);
+      for (const spatial::Box3& fb : fixtures) reaches = reaches || grown.OverlapsInterior(fb);
+    }
+    if (reaches) out.push_back(p);
+  }
+  return out;
+}
+
 std::vector<int> PartsSwingingOntoHand(const PlanState& state, const HandModel& hand) {
   constexpr double kSwingTolerance = 0.05;  // rad: the sweep's refinement
   std::vector<int> out;
@@ -1199,6 +1231,9 @@ StepPlan PlanPushIntoStep(PlanState* state, const Scenario& scenario, const Asse
               state->held.hang_why, state->held.hang_tilt * lever));
       sq.guard_force_n = force;
       sq.standing_also.push_back(end_on_face);
+      // ... and so is the held part's side, met at the push's end, where the face meets it (the
+      // jaws' bottom edge on the piston, named by the jaw's BOTTOM: seen on 2 of 200 trials).
+      sq.standing_also.push_back(StandingPair(hole.part_name, "VISE"));
       out.motions.push_back(std::move(sq));
       pressed = squared;
     } else {

@@ -71,6 +71,13 @@ struct PlanState {
 // grasped from the table, or lowered onto it).
 std::vector<int> PartsOnTable(const PlanState& state, bool held_too);
 
+// The parts resting on the table (PartsOnTable, not the hand's load) that their placement's
+// uncertainty lets reach a fixture: a solid's bounding box grown by the position
+// uncertainty (in xy; z by its z) and by the angle's sweep of its farthest corner about the part's
+// origin meets the fixture's. The rod in its stand, 0.01 in clear of each block, placed within
+// 0.01 in and 1 deg, may lean on either.
+std::vector<int> PartsReachingFixtures(const PlanState& state);
+
 // The parts of the hand's load (joined to the part it holds by the fits, neither held nor clamped)
 // that turn freely on a fit and whose swing about the fit's axis, either way round, meets the
 // hand before the rest of the load: hanging or toppling on their pin they may lean on the

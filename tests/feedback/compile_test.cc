@@ -499,16 +499,41 @@ TEST(FeedbackPlanStateTest, TheHeldPartGoesWithTheHand) {
   EXPECT_EQ(std::count(on.begin(), on.end(), piston), 0);
 }
 
+// A part the placement's uncertainty lets reach a fixture may lean on it: the rod 0.01 in clear
+// of each block of its stand, placed within 0.01 in and 1 deg (which moves its corners a few
+// thousandths more), reaches them; with the blocks 0.005 in farther out, or the rod placed within
+// 0.005 in, it does not.
+TEST(FeedbackCompileTest, APartReachesTheFixturesItsUncertaintyLetsItTouch) {
+  Scenario s = LoadScenario(Src("scenarios/piston_assembly.yaml"));
+  const int rod = s.scene.FindPart("PISTON-ROD");
+  const auto reaching = [&](const Scenario& sc) {
+    return PartsReachingFixtures(InitialPlanState(sc));
+  };
+  EXPECT_EQ(reaching(s), std::vector<int>{rod});
+  Scenario apart = s;
+  for (Fixture& f : apart.scene.fixtures) {
+    Eigen::Vector3d p = f.X_TF.translation();
+    p.y() += p.y() > 0 ? 0.005 : -0.005;
+    f.X_TF = RigidTransform(f.X_TF.rotation(), p);
+  }
+  EXPECT_TRUE(reaching(apart).empty());
+  Scenario surer = s;
+  for (Placement& pl : surer.scene.placements) {
+    if (pl.part == rod) pl.uncertainty.position_radius = 0.005;
+  }
+  EXPECT_TRUE(reaching(surer).empty());
+}
+
 TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   const CompileResult r = CompileFile(Src("scenarios/piston_assembly.yaml"));
   using Pair = std::pair<std::string, std::string>;
   std::vector<std::pair<std::string, std::set<Pair>>> steps;  // (strategy, the pairs)
   for (const nlohmann::json& op : r.predictions.at("operations")) {
-    std::set<Pair> pairs;  // the parts on the table left out: checked below
+    std::set<Pair> pairs;  // the parts on the table and on fixtures left out: checked below
     for (const nlohmann::json& m : op.at("motions")) {
       if (!m.contains("standing")) continue;
       for (const nlohmann::json& p : m.at("standing"))
-        if (p[1] != "TABLE") pairs.emplace(p[0], p[1]);
+        if (p[1] != "TABLE" && p[0] != "FIXTURE") pairs.emplace(p[0], p[1]);
     }
     steps.emplace_back(op.at("strategy").get<std::string>(), pairs);
   }
@@ -557,7 +582,9 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   EXPECT_EQ(motion("UNGRASP", 0, "OPEN").count(hand_pin), 1u);
   const Pair table_pin{"PISTON-PIN", "TABLE"}, table_piston{"PISTON", "TABLE"},
       table_rod{"PISTON-ROD", "TABLE"};
-  EXPECT_EQ(motion("UNGRASP", 0, "RISE"), (std::set<Pair>{vise_pin, table_piston, table_rod}));
+  const Pair fixture_rod{"FIXTURE", "PISTON-ROD"};
+  EXPECT_EQ(motion("UNGRASP", 0, "RISE"),
+            (std::set<Pair>{vise_pin, table_piston, table_rod, fixture_rod}));
   // Parts rest on the table until the hand takes them: the pin through its CLOSE and the rise
   // that lifts it off, not once it is carried; the piston again once it is put down.
   EXPECT_EQ(motion("GRASP", 0, "DESCEND").count(table_pin), 1u);
@@ -570,6 +597,12 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   EXPECT_EQ(motion("APPROACH", 0, "TRAVEL-X").count(table_rod), 1u);
   EXPECT_EQ(motion("UNGRASP", 3, "OPEN").count(table_piston), 1u);
   EXPECT_EQ(motion("UNGRASP", 3, "LOWER").count(table_piston), 0u);  // its desired contact
+  // The rod stands in its stand 0.01 in clear of each block, placed within 0.01 in and 1 deg: it
+  // may lean on either, until the hand takes it.
+  EXPECT_EQ(motion("GRASP", 0, "DESCEND").count(fixture_rod), 1u);
+  EXPECT_EQ(motion("GRASP", 2, "CLOSE").count(fixture_rod), 1u);
+  EXPECT_EQ(motion("APPROACH", 1, "RISE").count(fixture_rod), 0u);
+  EXPECT_EQ(motion("GRASP", 0, "DESCEND").count(Pair{"FIXTURE", "PISTON"}), 0u);
   // The rod stands on the pin inside the piston and may topple onto either finger (its swing
   // about the pin meets FINGER+ or FINGER- 0.14 rad over, before anything else): from the CLOSE
   // on the piston until the hand rises off it, not while the fingers come down to it.
@@ -585,13 +618,14 @@ TEST(FeedbackCompileTest, StandingPairsFollowThePlanState) {
   // clear of the fingers that let it go.
   EXPECT_EQ(motion("UNGRASP", 1, "RISE").count(hand_piston), 0u);
   // The vise was opened to take the piston out; it stands on the pin again only where the push
-  // presses the pin's end on the jaws' face, and the back-off starts from there with the
-  // piston's side on the face too; after it, neither.
+  // presses the pin's end on the jaws' face, the square presses the piston's side there too, and
+  // the back-off starts from there; after it, neither.
   const Pair vise_piston{"PISTON", "VISE"};
   EXPECT_EQ(motion("PUSH-INTO", 0, "DESCEND").count(vise_pin), 0u);
   EXPECT_EQ(motion("PUSH-INTO", 0, "PUSH").count(vise_pin), 1u);
   EXPECT_EQ(motion("PUSH-INTO", 0, "SQUARE").count(vise_pin), 1u);
   EXPECT_EQ(motion("PUSH-INTO", 0, "BACK-OFF").count(vise_pin), 1u);
+  EXPECT_EQ(motion("PUSH-INTO", 0, "SQUARE").count(vise_piston), 1u);  // met at the push's end
   EXPECT_EQ(motion("PUSH-INTO", 0, "BACK-OFF").count(vise_piston), 1u);
   EXPECT_EQ(motion("UNGRASP", 3, "RISE").count(vise_pin) +
                 motion("UNGRASP", 3, "RISE").count(vise_piston),
