@@ -1,6 +1,7 @@
 #include "engine/physics/physics_world.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
 #include <btBulletDynamicsCommon.h>
@@ -91,6 +92,78 @@ class TurnScaledSolver : public btSequentialImpulseConstraintSolver {
     return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyFinish(bodies, num_bodies,
                                                                               info);
   }
+};
+
+// Whether a pair of bodies whose bounding boxes overlap (a broadphase pair) puts them in one
+// simulation island. Bullet joins every such pair, and an island with one awake body in it wakes
+// all: the hand, which never sleeps (it is driven), woke every part it came near - the rod
+// standing in its stand was solved at 40 us a step while the fingers came down around it, not
+// touching it. A pair with a body that never sleeps (DISABLE_DEACTIVATION) joins only once it has
+// a contact point: within the contact threshold plus what the two can close in a step and a half
+// (ReachDistance), so that the part is awake before it is touched.
+bool IslandsJoin(const btBroadphasePair& pair) {
+  const auto* o0 = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+  const auto* o1 = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+  if (o0 == nullptr || o1 == nullptr || !o0->mergesSimulationIslands() ||
+      !o1->mergesSimulationIslands())
+    return false;
+  if (o0->getActivationState() != DISABLE_DEACTIVATION &&
+      o1->getActivationState() != DISABLE_DEACTIVATION)
+    return true;
+  if (pair.m_algorithm == nullptr) return false;
+  btManifoldArray manifolds;
+  pair.m_algorithm->getAllContactManifolds(manifolds);
+  for (int i = 0; i < manifolds.size(); ++i) {
+    if (manifolds[i]->getNumContacts() > 0) return true;
+  }
+  return false;
+}
+
+// Bullet's island manager with its islands made by IslandsJoin.
+class ContactIslandManager : public btSimulationIslandManager {
+ public:
+  void updateActivationState(btCollisionWorld* world, btDispatcher* /*dispatcher*/) override {
+    // As btSimulationIslandManager's: an island tag for each body that moves.
+    int index = 0;
+    btCollisionObjectArray& objects = world->getCollisionObjectArray();
+    for (int i = 0; i < objects.size(); ++i) {
+      btCollisionObject* o = objects[i];
+      if (!o->isStaticOrKinematicObject()) o->setIslandTag(index++);
+      o->setCompanionId(-1);
+      o->setHitFraction(1.0);
+    }
+    initUnionFind(index);
+    btOverlappingPairCache* pairs = world->getPairCache();
+    const btBroadphasePair* pair = pairs->getOverlappingPairArrayPtr();
+    for (int i = 0; i < pairs->getNumOverlappingPairs(); ++i, ++pair) {
+      if (!IslandsJoin(*pair)) continue;
+      getUnionFind().unite(
+          static_cast<const btCollisionObject*>(pair->m_pProxy0->m_clientObject)->getIslandTag(),
+          static_cast<const btCollisionObject*>(pair->m_pProxy1->m_clientObject)->getIslandTag());
+    }
+  }
+};
+
+// btDiscreteDynamicsWorld with the ContactIslandManager.
+class DynamicsWorld : public btDiscreteDynamicsWorld {
+ public:
+  DynamicsWorld(btDispatcher* dispatcher, btBroadphaseInterface* broadphase,
+                btConstraintSolver* solver, btCollisionConfiguration* config)
+      : btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config) {
+    // The base made its own (btAlignedAlloc'd, placement new): freed as its destructor would.
+    if (m_ownsIslandManager) {
+      m_islandManager->~btSimulationIslandManager();
+      btAlignedFree(m_islandManager);
+    }
+    m_islandManager = &islands_;
+    m_ownsIslandManager = false;
+  }
+  DynamicsWorld(const DynamicsWorld&) = delete;
+  DynamicsWorld& operator=(const DynamicsWorld&) = delete;
+  ~DynamicsWorld() override = default;
+
+ private:
+  ContactIslandManager islands_;
 };
 
 struct Joint {
@@ -403,11 +476,11 @@ struct PhysicsWorld::Impl {
 
   // The rest rule (WorldSettings::rest_distance_in): a free part that has stayed near one pose for
   // sleep_after_s may sleep - but only with its whole island. Bullet makes islands of the bodies
-  // whose bounding boxes overlap (the broadphase's pairs), and wakes a sleeping body at the next
-  // step if anything in its island is awake. So a part that has rested keeps waiting, its window
-  // open, and the island is put to sleep when every dynamic body in it has rested. (Put to sleep
-  // one by one, a rod hanging on a pin inside a piston, and the piston, each rested every 0.25 s
-  // a few steps apart and were woken each time by the other: they never slept.)
+  // whose bounding boxes overlap (the broadphase's pairs; IslandsJoin), and wakes a sleeping body
+  // at the next step if anything in its island is awake. So a part that has rested keeps waiting,
+  // its window open, and the island is put to sleep when every dynamic body in it has rested. (Put
+  // to sleep one by one, a rod hanging on a pin inside a piston, and the piston, each rested every
+  // 0.25 s a few steps apart and were woken each time by the other: they never slept.)
   void PutRestingPartsToSleep() {
     const double reach = settings.rest_distance_in * kInch;
     // Reused from step to step (this runs after every step).
@@ -450,11 +523,9 @@ struct PhysicsWorld::Impl {
     btOverlappingPairCache* pairs = world.getPairCache();
     const btBroadphasePair* pair = pairs->getOverlappingPairArrayPtr();
     for (int i = 0; i < pairs->getNumOverlappingPairs(); ++i, ++pair) {
+      if (!IslandsJoin(*pair)) continue;  // as the islands are made
       const auto* o0 = static_cast<const btCollisionObject*>(pair->m_pProxy0->m_clientObject);
       const auto* o1 = static_cast<const btCollisionObject*>(pair->m_pProxy1->m_clientObject);
-      if (o0 == nullptr || o1 == nullptr || !o0->mergesSimulationIslands() ||
-          !o1->mergesSimulationIslands())
-        continue;
       group[static_cast<std::size_t>(find(o0->getUserIndex()))] = find(o1->getUserIndex());
     }
     std::vector<char>& group_rested = rest_group_done;
@@ -784,7 +855,7 @@ struct PhysicsWorld::Impl {
   btCollisionDispatcher dispatcher;
   btDbvtBroadphase broadphase;
   TurnScaledSolver solver;
-  btDiscreteDynamicsWorld world;
+  DynamicsWorld world;
   btGjkEpaPenetrationDepthSolver pd_solver;
   CylinderFaceAlgorithm::CreateFunc cylinder_hull;
   CylinderFaceAlgorithm::CreateFunc hull_cylinder;

@@ -234,6 +234,38 @@ TEST(PhysicsWorldTest, PartsThatTouchRestTogether) {
   EXPECT_FALSE(upper);
 }
 
+// A part asleep beside the hand (a driven body that never sleeps) stays asleep while nothing of
+// the hand is within reach of it, their bounding boxes overlapping: Bullet's islands joined the
+// two and woke the part (the rod in its stand was solved at 40 us a step while the fingers came
+// down around it). Once they have a contact point it wakes.
+TEST(PhysicsWorldTest, APartBesideTheHandSleepsUntilTheHandComesWithinReach) {
+  const auto run = [](double gap_in) {
+    PhysicsWorld w(Scene(), WorldSettings{});
+    AddTable(&w);
+    const BodyId block =
+        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
+    StepFor(&w, 1.0);
+    EXPECT_TRUE(w.asleep(block));
+    BoxBodySpec hand;  // a finger beside the block's +x face (the block is 0.5 in long)
+    hand.name = "HAND";
+    hand.kind = BodyKind::kDynamic;
+    hand.X_TR = RigidTransform(Eigen::Vector3d(0.25 + 0.05 + gap_in, 0, 0.2));
+    hand.boxes.push_back({"FINGER", Eigen::Vector3d(0.1, 0.3, 0.3), RigidTransform(), "steel"});
+    hand.mass_kg = 1.0;
+    hand.inertia_kg_in2 = Eigen::Vector3d::Constant(1.0);
+    const BodyId h = w.AddBoxes(hand);
+    w.SetGravityEnabled(h, false);
+    bool woke = false;
+    for (int i = 0; i < 1000; ++i) {
+      w.Step();
+      woke = woke || !w.asleep(block);
+    }
+    return !woke;
+  };
+  EXPECT_TRUE(run(0.002));   // the bounding boxes overlap (grown by 0.003 in and more)
+  EXPECT_FALSE(run(-1e-5));  // touching (box against box has no points short of touching)
+}
+
 // A part asleep on the table costs the narrow phase nothing: static bodies sleep too, and Bullet
 // tests a pair only while one of the two is awake. (Kept awake, the table was tested against each
 // part sleeping on it every step: the rod of the piston assembly cost 7.5 us a step.)
