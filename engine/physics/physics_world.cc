@@ -57,6 +57,9 @@ struct Body {
   // it does not collide with the carrier or with the carrier's other riders.
   int riding_on = -1;
   int riders = 0;  // parts riding on this one
+  // The body gripping the carrier when the ride began (the hand): the rider does not collide with
+  // it either while it rides, and its contacts with it are the ride's too.
+  int ride_holder = -1;
   std::unique_ptr<btFixedConstraint> ride;
   btJointFeedback ride_feedback;  // the joint's force on this part, last step
   int ride_awake_steps = 0;       // steps it has been awake in a row since its ride began
@@ -621,12 +624,21 @@ struct PhysicsWorld::Impl {
     b.ride_awake_steps = 0;
     SetRideCollisions(p, carrier, false);
     for (int o : others) SetRideCollisions(p, o, false);
-    // The contacts it leaves behind (with the carrier and its other riders; the hand's go on)
-    // are where it rests, for whoever asks what touched at the start of a motion.
+    // ... nor with the hand holding the carrier, which moves with them: a rod riding on the pin in
+    // a carried piston leans on a finger, and solving that one point cost a carry step 16 us, as
+    // much as the rest of it.
+    b.ride_holder = -1;
+    for (const Joint& j : joints) {
+      if (j.grip && j.held == carrier) b.ride_holder = j.holder;
+    }
+    if (b.ride_holder >= 0) SetRideCollisions(p, b.ride_holder, false);
+    // The contacts it leaves behind (with the carrier, its other riders and the hand) are where
+    // it rests, for whoever asks what touched at the start of a motion.
     b.ride_contacts.clear();
     b.ride_start = b.rb->getWorldTransform();
     const auto left = [&](int other) {
-      return other == carrier || std::find(others.begin(), others.end(), other) != others.end();
+      return other == carrier || other == b.ride_holder ||
+             std::find(others.begin(), others.end(), other) != others.end();
     };
     auto kept = std::remove_if(contacts.begin(), contacts.end(), [&](const Contact& k) {
       const bool gone = (k.a.body == p && left(k.b.body)) || (k.b.body == p && left(k.a.body));
@@ -654,6 +666,16 @@ struct PhysicsWorld::Impl {
       SetRideCollisions(riders[i], carrier, true);
       for (std::size_t k = i + 1; k < riders.size(); ++k)
         SetRideCollisions(riders[i], riders[k], true);
+      Body& b = body(riders[i]);
+      if (b.ride_holder >= 0) SetRideCollisions(riders[i], b.ride_holder, true);
+      b.ride_holder = -1;
+    }
+  }
+
+  // The rides whose carrier `holder` grips end (its fingers moved: what rests on them may not).
+  void EndRidesHeldBy(int holder) {
+    for (const Joint& j : joints) {
+      if (j.grip && j.holder == holder) EndRidesOf(j.held);
     }
   }
 
@@ -1093,6 +1115,7 @@ void PhysicsWorld::SetBoxPose(BodyId id, int box, const RigidTransform& X_RB) {
   impl_->world.updateSingleAabb(b.rb.get());
   b.rb->activate(true);
   b.moved_at = impl_->time;
+  impl_->EndRidesHeldBy(id);
   impl_->WakeNeighbours(b);
 }
 

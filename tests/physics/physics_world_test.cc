@@ -567,6 +567,40 @@ TEST(PhysicsWorldTest, APartRestingOnARiderWaitsOnItWithoutShakingItLoose) {
   EXPECT_LT((on.translation() - Eigen::Vector3d(0.1, 0, 0.3)).norm(), 1e-3);
 }
 
+// A rider that leans on the hand holding its carrier (the rod on the pin in the carried piston,
+// against a finger) does not collide with the hand while it rides either: they move as one, and
+// that contact is kept with the ride's, where it was when the ride began.
+TEST(PhysicsWorldTest, ARiderLeaningOnTheHandHoldingItsCarrierRidesClearOfIt) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  BoxBodySpec holder;  // a finger as tall as both blocks, beside them on +x
+  holder.name = "HAND";
+  holder.kind = BodyKind::kKinematic;
+  holder.X_TR = RigidTransform(Eigen::Vector3d(0, 0, 1.0));
+  holder.boxes.push_back({"FINGER", Eigen::Vector3d(0.1, 0.3, 0.8),
+                          RigidTransform(Eigen::Vector3d(0.3, 0, 0.2)), "steel"});
+  const BodyId h = w.AddBoxes(holder);
+  const BodyId lower =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 1.0)));
+  // Its +x face 2e-5 in into the finger's (box against box has no points short of touching).
+  const BodyId upper =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(2e-5, 0, 1.3)));
+  w.SetCollisionEnabled(h, lower, false);
+  w.SetSleepAllowed(lower, false);
+  w.AddGrip(h, lower, RigidTransform(Eigen::Vector3d(0, 0, 1.0)), {100.0, 1.0});
+  const auto touch_hand = [&](const std::vector<Contact>& cs) {
+    return std::count_if(cs.begin(), cs.end(), [&](const Contact& c) {
+      return (c.a.body == h && c.b.body == upper) || (c.a.body == upper && c.b.body == h);
+    });
+  };
+  w.Step();
+  EXPECT_GT(touch_hand(w.contacts()), 0);
+  StepFor(&w, 0.4);
+  ASSERT_TRUE(w.riding(upper));
+  EXPECT_EQ(touch_hand(w.contacts()), 0);
+  EXPECT_GT(touch_hand(w.riding_contacts()), 0);
+  EXPECT_EQ(w.stats().manifolds, 0);  // nothing solved between the three
+}
+
 // A part resting on a clamped (kinematic) part rides with it too, and may sleep there as it
 // would on any kinematic body: moving the carrier wakes it, and it follows.
 TEST(PhysicsWorldTest, ARiderOfAClampedPartFollowsItWhenItMoves) {
