@@ -54,7 +54,7 @@ struct Body {
   double moved_at = 0.0;  // kinematic bodies: when last moved
   // Riding with a carried part (WorldSettings::ride_with_carrier): the carrier's body, the joint
   // that holds this part to it, and the contacts it had there when the ride began. While riding
-  // it does not collide with the carrier or with the carrier's other riders.
+  // it does not collide with the carrier, the carrier's other riders or the hand holding it.
   int riding_on = -1;
   int riders = 0;  // parts riding on this one
   // The body gripping the carrier when the ride began (the hand): the rider does not collide with

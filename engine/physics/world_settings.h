@@ -79,13 +79,13 @@ struct WorldSettings {
   double rest_distance_in = 0.003;  // 0: off
   double rest_turn_rad = 0.01;
   // A part that touches only a part held in the hand or clamped in the vise (or what rides on it,
-  // or the hand holding it) and stays within
-  // rest_distance_in and rest_turn_rad of one pose relative to it for sleep_after_s rides with it,
-  // joined rigidly, as static friction holds it, and does not collide with it, until anything of
-  // the group touches something else, the grip lets go, the part is moved or the joint pulls it
-  // (beyond its weight and the weight of the free parts resting on it) harder than the scene's
-  // least friction coefficient times its weight. A rod hanging on a pin in a carried piston then
-  // costs a joint, not 300 manifolds of pieces touching.
+  // or the hand holding it) and stays within rest_distance_in and rest_turn_rad of one pose
+  // relative to it for sleep_after_s rides with it, joined rigidly, as static friction holds it,
+  // and does not collide with it (nor with the hand holding it), until anything of the group
+  // touches something else, the grip lets go, the part is moved or the joint pulls it (beyond its
+  // weight and the weight of the free parts resting on it) harder than the scene's least friction
+  // coefficient times its weight. A rod hanging on a pin in a carried piston then costs a joint,
+  // not 300 manifolds of pieces touching.
   bool ride_with_carrier = true;
   // ... and its joint is solved in the first this many of the solver's iterations only. It stands
   // for static friction between resting parts, and a rider keeps its place on its carrier within
