@@ -114,7 +114,9 @@ bool IslandsJoin(const btBroadphasePair& pair) {
       o1->getActivationState() != DISABLE_DEACTIVATION)
     return true;
   if (pair.m_algorithm == nullptr) return false;
-  btManifoldArray manifolds;
+  // Asked for every pair of the hand, twice a step: the array keeps its storage.
+  thread_local btManifoldArray manifolds;
+  manifolds.resize(0);
   pair.m_algorithm->getAllContactManifolds(manifolds);
   for (int i = 0; i < manifolds.size(); ++i) {
     if (manifolds[i]->getNumContacts() > 0) return true;

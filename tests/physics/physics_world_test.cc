@@ -238,13 +238,19 @@ TEST(PhysicsWorldTest, PartsThatTouchRestTogether) {
 // the hand is within reach of it, their bounding boxes overlapping: Bullet's islands joined the
 // two and woke the part (the rod in its stand was solved at 40 us a step while the fingers came
 // down around it). Once they have a contact point it wakes.
+// A block on the table, stepped until it has settled (1 s): the caller checks it sleeps.
+BodyId SettledBlockOnTheTable(PhysicsWorld* w) {
+  AddTable(w);
+  const BodyId block =
+      w->AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
+  StepFor(w, 1.0);
+  return block;
+}
+
 TEST(PhysicsWorldTest, APartBesideTheHandSleepsUntilTheHandComesWithinReach) {
   const auto run = [](double gap_in) {
     PhysicsWorld w(Scene(), WorldSettings{});
-    AddTable(&w);
-    const BodyId block =
-        w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
-    StepFor(&w, 1.0);
+    const BodyId block = SettledBlockOnTheTable(&w);
     EXPECT_TRUE(w.asleep(block));
     BoxBodySpec hand;  // a finger beside the block's +x face (the block is 0.5 in long)
     hand.name = "HAND";
@@ -271,10 +277,7 @@ TEST(PhysicsWorldTest, APartBesideTheHandSleepsUntilTheHandComesWithinReach) {
 // part sleeping on it every step: the rod of the piston assembly cost 7.5 us a step.)
 TEST(PhysicsWorldTest, APartAsleepOnTheTableIsNotTestedAgainstIt) {
   PhysicsWorld w(Scene(), WorldSettings{});
-  AddTable(&w);
-  const BodyId block =
-      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
-  StepFor(&w, 1.0);
+  const BodyId block = SettledBlockOnTheTable(&w);
   ASSERT_TRUE(w.asleep(block));
   const long pairs = w.stats().piece_pairs;
   EXPECT_GT(pairs, 0);  // it was tested while it settled
