@@ -19,7 +19,8 @@ lama_library(lama_goal SOURCES constraints/goal.cc DEPS lama_model fmt::fmt)
 # The Bullet world (issue #3): the only module that includes Bullet (double precision).
 lama_library(lama_physics
   SOURCES physics/convex_polyhedron.cc physics/part_pieces.cc physics/collision_hooks.cc
-          physics/cylinder_face_collision.cc physics/grip_constraint.cc physics/grown_shapes.cc
+          physics/cylinder_face_collision.cc physics/compound_pair_collision.cc
+          physics/grip_constraint.cc physics/grown_shapes.cc
           physics/chamfered_cylinder_shape.cc
           physics/physics_world.cc
   DEPS lama_model

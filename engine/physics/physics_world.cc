@@ -17,6 +17,7 @@
 #include "engine/physics/bullet_convert.h"
 #include "engine/physics/chamfered_cylinder_shape.h"
 #include "engine/physics/collision_hooks.h"
+#include "engine/physics/compound_pair_collision.h"
 #include "engine/physics/convex_polyhedron.h"
 #include "engine/physics/cylinder_face_collision.h"
 #include "engine/physics/grip_constraint.h"
@@ -213,7 +214,8 @@ struct PhysicsWorld::Impl {
         dispatcher(&config),
         world(&dispatcher, &broadphase, &solver, &config),
         cylinder_hull(&pd_solver, false),
-        hull_cylinder(&pd_solver, true) {
+        hull_cylinder(&pd_solver, true),
+        compound_pair(ws.pair_list_skin_in * kInch) {
     cs.cull_distance = ws.contact_threshold_in * kInch;
     cs.exact_threshold = ws.exact_contact_threshold_in * kInch;
     cs.exact_enabled = ws.exact_pin_in_hole;
@@ -232,6 +234,10 @@ struct PhysicsWorld::Impl {
                                            &cylinder_hull);
     dispatcher.registerCollisionCreateFunc(CONVEX_HULL_SHAPE_PROXYTYPE, CUSTOM_CONVEX_SHAPE_TYPE,
                                            &hull_cylinder);
+    if (ws.pair_list_skin_in > 0) {
+      dispatcher.registerCollisionCreateFunc(COMPOUND_SHAPE_PROXYTYPE, COMPOUND_SHAPE_PROXYTYPE,
+                                             &compound_pair);
+    }
     world.setGravity(btVector3(0, 0, -ws.gravity_in_s2 * kInch));
     world.getDispatchInfo().m_deterministicOverlappingPairs = true;
     btContactSolverInfo& si = world.getSolverInfo();
@@ -883,6 +889,7 @@ struct PhysicsWorld::Impl {
   btGjkEpaPenetrationDepthSolver pd_solver;
   CylinderFaceAlgorithm::CreateFunc cylinder_hull;
   CylinderFaceAlgorithm::CreateFunc hull_cylinder;
+  CompoundPairAlgorithm::CreateFunc compound_pair;
   std::vector<std::unique_ptr<Body>> bodies;
   std::vector<Joint> joints;
   std::vector<Contact> contacts;
@@ -1114,6 +1121,9 @@ void PhysicsWorld::SetBoxPose(BodyId id, int box, const RigidTransform& X_RB) {
   b.boxes[static_cast<std::size_t>(box)].X_RB = X_RB;
   b.tags[static_cast<std::size_t>(box)]->X_BS = X_BS;
   b.compound->updateChildTransform(box, X_BS, true);
+  // Bullet's revision counts added and removed children only: the pair lists of this body
+  // (compound_pair_collision.h) are made again when this one changes.
+  b.compound->setUserIndex2(b.compound->getUserIndex2() + 1);
   impl_->world.updateSingleAabb(b.rb.get());
   b.rb->activate(true);
   b.moved_at = impl_->time;
@@ -1245,6 +1255,7 @@ PhysicsWorld::Stats PhysicsWorld::stats() const {
   s.exact_pairs = impl_->cs.exact_pairs;
   s.gjk_pairs = impl_->cs.gjk_pairs;
   s.piece_pairs = impl_->cs.piece_pairs;
+  s.pair_lists = impl_->cs.pair_lists;
   s.steps = impl_->steps;
   s.step_wall_s = impl_->step_wall_s;
   s.busy_steps = impl_->busy_steps;

@@ -35,6 +35,7 @@ struct CollisionSettings {
   mutable long exact_pairs = 0;
   mutable long gjk_pairs = 0;
   mutable long piece_pairs = 0;
+  mutable long pair_lists = 0;  // lists of piece pairs made (compound_pair_collision.h)
 };
 
 struct ShapeTag {

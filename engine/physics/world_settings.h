@@ -45,12 +45,19 @@ struct WorldSettings {
   double solver_contact_distance_in = 2e-5;
   // The exact pin-against-hole-face contact (cylinder_face_collision.h) adds points closer than
   // this plus twice the approach of one step, and drops them beyond three times it: a pin resting
-  // in a hole then touches two or three faces, not the dozen within contact_threshold_in.
-  double exact_contact_threshold_in = 1e-5;
+  // in a hole then touches one face, or two where it lies on the corner between them, not the
+  // dozen within contact_threshold_in. Pressed on the middle of a face of a 92-sided hole it is
+  // 1.2e-6 in clear of the faces beside it: with 1e-5 five faces had points, among which the
+  // solver shared what a true bore carries on one line (docs/physics.md).
+  double exact_contact_threshold_in = 5e-7;
   bool exact_pin_in_hole = true;  // false: Bullet's GJK for every pair (for comparisons)
   // Where the pin's line leaves a hole face at an edge (the hole's mouth), a penetration up to this
   // still counts as the pin inside the hole; deeper, its tip may be on the rim and GJK decides.
   double exact_edge_tolerance_in = 2e-5;
+  // Two compound bodies (every part) keep the list of their pieces' pairs whose bounding boxes
+  // come within this of each other while they move less than it relative to each other
+  // (compound_pair_collision.h); 0: Bullet's walk of both trees every step.
+  double pair_list_skin_in = 0.005;
   // Split-impulse position correction per step for penetrations (no energy is added).
   double contact_erp = 0.8;
   // The share of the split impulse's rotation that is applied. Bullet's default 0.1 applies the

@@ -85,10 +85,14 @@ TEST(PhysicsWorldTest, BlockRestsOnTheTableWithItsWeight) {
 }
 
 // The ring hangs on a kinematic pin through its hole: it drops by the clearance, touching the
-// hole's face at the top. The exact contact and Bullet's GJK agree.
-double RingDrop(bool exact, long* exact_pairs, long* gjk_pairs, std::string* names) {
-  WorldSettings ws;
-  ws.exact_pin_in_hole = exact;
+// hole's face at the top. Returns the drop, the world's counters and the names of the last
+// contact carrying the ring.
+struct RingHang {
+  double drop = 0.0;
+  PhysicsWorld::Stats stats;
+  std::string names;
+};
+RingHang HangRing(const WorldSettings& ws) {
   PhysicsWorld w(Scene(), ws);
   AddTable(&w);
   const RigidTransform along_x = RigidTransform::FromAnglesOffset({0, kPi / 2, 0}, {0, 0, 1.0});
@@ -96,30 +100,48 @@ double RingDrop(bool exact, long* exact_pairs, long* gjk_pairs, std::string* nam
   w.SetKind(pin, BodyKind::kKinematic);
   const BodyId ring = w.AddPart(Scene().FindPart("RING"), along_x);
   StepFor(&w, 0.2);
-  *exact_pairs = w.stats().exact_pairs;
-  *gjk_pairs = w.stats().gjk_pairs;
+  RingHang out;
+  out.stats = w.stats();
   for (const Contact& c : w.contacts()) {
     if (c.normal_impulse_ns > 0 && (c.a.body == ring || c.b.body == ring))
-      *names = w.SurfaceName(c.a) + " " + w.SurfaceName(c.b);
+      out.names = w.SurfaceName(c.a) + " " + w.SurfaceName(c.b);
   }
-  return w.Pose(ring).translation().z() - 1.0;
+  out.drop = w.Pose(ring).translation().z() - 1.0;
+  return out;
 }
 
+// The exact contact and Bullet's GJK agree.
 TEST(PhysicsWorldTest, RingHangsOnAPinByTheClearance) {
-  long exact = 0;
-  long gjk = 0;
-  std::string names;
-  const double drop = RingDrop(true, &exact, &gjk, &names);
-  EXPECT_NEAR(drop, -0.0005, 2e-5);
-  EXPECT_GT(exact, 0);
-  EXPECT_LT(gjk, exact / 10);  // GJK only while the falling ring's first impact penetrates
-  EXPECT_TRUE(names == "RING/HOLE/SIDE PIN/PIN/SIDE" || names == "PIN/PIN/SIDE RING/HOLE/SIDE")
-      << names;
-  long exact2 = 0;
-  long gjk2 = 0;
-  const double drop2 = RingDrop(false, &exact2, &gjk2, &names);
-  EXPECT_EQ(exact2, 0);
-  EXPECT_NEAR(drop2, drop, 2e-5);  // Bullet's GJK on the same pieces agrees
+  const RingHang exact = HangRing(WorldSettings{});
+  EXPECT_NEAR(exact.drop, -0.0005, 2e-5);
+  EXPECT_GT(exact.stats.exact_pairs, 0);
+  // GJK only while the falling ring's first impact penetrates
+  EXPECT_LT(exact.stats.gjk_pairs, exact.stats.exact_pairs / 10);
+  EXPECT_TRUE(exact.names == "RING/HOLE/SIDE PIN/PIN/SIDE" ||
+              exact.names == "PIN/PIN/SIDE RING/HOLE/SIDE")
+      << exact.names;
+  WorldSettings gjk_only;
+  gjk_only.exact_pin_in_hole = false;
+  const RingHang gjk = HangRing(gjk_only);
+  EXPECT_EQ(gjk.stats.exact_pairs, 0);
+  EXPECT_NEAR(gjk.drop, exact.drop, 2e-5);  // Bullet's GJK on the same pieces agrees
+}
+
+// Two parts keep the list of their pieces' pairs (compound_pair_collision.h) while they move less
+// than its skin relative to each other: the ring settling on the pin by the clearance makes it
+// once or twice in 400 steps, not every step, and hangs as it does with Bullet's walk of both
+// trees every step (skin 0).
+TEST(PhysicsWorldTest, TwoPartsKeepTheirPiecePairsWhileTheyHardlyMove) {
+  const RingHang listed = HangRing(WorldSettings{});
+  EXPECT_GE(listed.stats.pair_lists, 1);
+  EXPECT_LE(listed.stats.pair_lists, 3);
+  EXPECT_NEAR(listed.drop, -0.0005, 2e-5);
+  WorldSettings walked;
+  walked.pair_list_skin_in = 0.0;
+  const RingHang bullet = HangRing(walked);
+  EXPECT_EQ(bullet.stats.pair_lists, 0);
+  EXPECT_NEAR(bullet.drop, listed.drop, 1e-6);
+  EXPECT_EQ(bullet.names, listed.names);
 }
 
 // The piston let go on the clamped pin after its partial insertion (Fig 1.8 step 6) hangs on one
@@ -284,6 +306,40 @@ TEST(PhysicsWorldTest, APartAsleepOnTheTableIsNotTestedAgainstIt) {
   StepFor(&w, 0.5);
   EXPECT_EQ(w.stats().piece_pairs, pairs);
   EXPECT_GT(w.stats().manifolds, 0);  // its contact with the table is kept
+}
+
+// A piece moved within its body (a finger, PhysicsWorld::SetBoxPose) makes its body's lists
+// again: the hand has not moved since the block settled between its fingers, 0.1 in from each,
+// but the finger moved onto the block now touches it.
+TEST(PhysicsWorldTest, AFingerMovedInItsHandMakesItsPiecePairsAgain) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  AddTable(&w);
+  BoxBodySpec hand;  // the block is 0.5 in long along x
+  hand.name = "HAND";
+  hand.kind = BodyKind::kKinematic;
+  hand.X_TR = RigidTransform(Eigen::Vector3d(0, 0, 0.15));
+  hand.boxes.push_back({"FINGER-", Eigen::Vector3d(0.1, 0.3, 0.3),
+                        RigidTransform(Eigen::Vector3d(-0.4, 0, 0)), "steel"});
+  hand.boxes.push_back({"FINGER+", Eigen::Vector3d(0.1, 0.3, 0.3),
+                        RigidTransform(Eigen::Vector3d(0.4, 0, 0)), "steel"});
+  const BodyId h = w.AddBoxes(hand);
+  const BodyId block =
+      w.AddPart(Scene().FindPart("BLOCK"), RigidTransform(Eigen::Vector3d(0, 0, 0.15)));
+  const auto touching = [&] {
+    for (const Contact& c : w.contacts()) {
+      const bool pair =
+          (c.a.body == h && c.b.body == block) || (c.a.body == block && c.b.body == h);
+      if (pair && c.distance_in < 1e-5) return true;
+    }
+    return false;
+  };
+  StepFor(&w, 1.0);  // the block settles (its list with the hand is empty: beyond the skin)
+  ASSERT_FALSE(touching());
+  const long lists = w.stats().pair_lists;
+  w.SetBoxPose(h, 1, RigidTransform(Eigen::Vector3d(0.3 - 1e-5, 0, 0)));
+  w.Step();
+  EXPECT_GT(w.stats().pair_lists, lists);
+  EXPECT_TRUE(touching());
 }
 
 // The benchmarks' counters (bench/run_bench): every step counted and timed, none busy (a block on
