@@ -1,16 +1,17 @@
 #pragma once
-// Internal to engine/physics (includes Bullet): the collision of two compound bodies (every part is
-// one: its convex pieces, part_pieces.h), registered with the dispatcher in place of Bullet's
-// btCompoundCompoundCollisionAlgorithm.
+// Internal to engine/physics (includes Bullet): the collision of two compound bodies (every body is
+// one: a part of its convex pieces, part_pieces.h, the hand or a fixture of its boxes), registered
+// with the dispatcher in place of Bullet's btCompoundCompoundCollisionAlgorithm.
 //
 // Why: Bullet walks both bodies' trees of piece boxes every step to find the pairs of pieces whose
-// boxes overlap. A pin in the piston's bores overlaps 240 of its 500 pieces, and the walk alone
+// boxes overlap. A pin in the piston's bores overlaps 240 of its 291 pieces, and the walk alone
 // was an eighth of a step while parts slid in each other's holes (docs/run.md). Here the walk is
 // done with the boxes grown by a skin, and its list of piece pairs is kept while the two bodies
-// have moved less than the skin relative to each other: no pair whose boxes can overlap is
-// missing from it until then. Each step then does for the listed pairs what Bullet's does for the
-// pairs it finds: tests their boxes, asks the collision filter, and runs (or makes) the pair's
-// algorithm; a pair whose boxes no longer overlap loses it, as in Bullet.
+// have moved less than the skin relative to each other: until then no pair of pieces closer than
+// the boxes' growth (grown_shapes.h: beyond any contact) is missing from it. Each step then does
+// for the listed pairs what Bullet's does for the pairs it finds: tests their boxes, asks the
+// collision filter, and runs (or makes) the pair's algorithm; a pair whose boxes no longer overlap
+// loses it, as in Bullet.
 
 #include <BulletCollision/CollisionDispatch/btActivatingCollisionAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>

@@ -54,8 +54,8 @@ struct WorldSettings {
   // Where the pin's line leaves a hole face at an edge (the hole's mouth), a penetration up to this
   // still counts as the pin inside the hole; deeper, its tip may be on the rim and GJK decides.
   double exact_edge_tolerance_in = 2e-5;
-  // Two compound bodies (every part) keep the list of their pieces' pairs whose bounding boxes
-  // come within this of each other while they move less than it relative to each other
+  // Two bodies (compounds of their pieces or boxes) keep the list of their pieces' pairs whose
+  // boxes come within this of each other while they move less than it relative to each other
   // (compound_pair_collision.h); 0: Bullet's walk of both trees every step.
   double pair_list_skin_in = 0.005;
   // Split-impulse position correction per step for penetrations (no energy is added).
@@ -75,7 +75,7 @@ struct WorldSettings {
   double gravity_in_s2 = 386.0886;  // 9.80665 m/s^2
   // Parts at rest sleep (Bullet's deactivation) after this long below the speeds that follow, and
   // wake when something active touches them or the world changes around them. A piston standing on
-  // the table then costs nothing; awake, its 500 pieces are culled against the table every step.
+  // the table then costs nothing; awake, its 291 pieces are culled against the table every step.
   double sleep_after_s = 0.25;
   double sleep_speed_in_s = 0.001;  // in/s
   double sleep_turn_rad_s = 0.01;   // rad/s
