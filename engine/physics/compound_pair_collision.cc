@@ -124,8 +124,8 @@ void CompoundPairAlgorithm::MakeList(const btCompoundShape& compound0,
       }
     }
   }
-  // Pairs still listed keep their algorithms (and manifolds); the others' boxes are apart by more
-  // than the skin, so Bullet would have removed them too.
+  // Pairs still listed keep their algorithms (and manifolds); the others are farther apart than
+  // the boxes' growth, beyond any contact, so their manifolds could hold no point.
   auto key_less = [](const PiecePair& x, const PiecePair& y) {
     return x.child0 != y.child0 ? x.child0 < y.child0 : x.child1 < y.child1;
   };
