@@ -495,48 +495,47 @@ std::vector<CollisionPiece> DecomposePart(const Part& part, const DecompositionO
 namespace {
 
 // Picks, among candidates (distance to the point, outward normal, value), those within
-// `tolerance` of the nearest, the one whose normal best matches `normal`.
-template <typename T>
-struct Candidate {
-  double distance;
-  Eigen::Vector3d normal;
-  T value;
-};
-
-template <typename T>
-T Choose(const std::vector<Candidate<T>>& c, const Eigen::Vector3d& normal, double tolerance) {
+// `tolerance` of the nearest, the one whose normal best matches `normal` (the first of equals).
+// `each(visit)` calls visit(distance, normal, value) for every candidate, the same ones in the
+// same order each time: it is called twice, so nothing is stored (the runtime names every contact
+// point of every step, and a vector per name was a tenth of a quiet step).
+template <typename T, typename Each>
+T Choose(const Each& each, const Eigen::Vector3d& normal, double tolerance) {
   double nearest = std::numeric_limits<double>::infinity();
-  for (const Candidate<T>& x : c) nearest = std::min(nearest, x.distance);
-  const Candidate<T>* best = nullptr;
+  each([&](double distance, const Eigen::Vector3d&, const T&) {
+    nearest = std::min(nearest, distance);
+  });
+  T best{};
   double best_dot = -2.0;
-  for (const Candidate<T>& x : c) {
-    if (x.distance > nearest + tolerance) continue;
-    const double dot = x.normal.dot(normal);
+  each([&](double distance, const Eigen::Vector3d& n, const T& value) {
+    if (distance > nearest + tolerance) return;
+    const double dot = n.dot(normal);
     if (dot > best_dot) {
       best_dot = dot;
-      best = &x;
+      best = value;
     }
-  }
-  return best->value;
+  });
+  return best;
 }
 
 }  // namespace
 
 FeatureKind ClassifyBoxPoint(const Eigen::Vector3d& half, const Eigen::Vector3d& p_B,
                              const Eigen::Vector3d& normal_B, double tolerance) {
-  static const FeatureKind kinds[3][2] = {{FeatureKind::kBack, FeatureKind::kFront},
-                                          {FeatureKind::kRight, FeatureKind::kLeft},
-                                          {FeatureKind::kBottom, FeatureKind::kTop}};
-  std::vector<Candidate<FeatureKind>> c;
-  for (int a = 0; a < 3; ++a) {
-    for (int s = 0; s < 2; ++s) {
-      const double sign = s == 0 ? -1.0 : 1.0;
-      Eigen::Vector3d n = Eigen::Vector3d::Zero();
-      n[a] = sign;
-      c.push_back({std::abs(half[a] - sign * p_B[a]), n, kinds[a][s]});
+  const auto each = [&](const auto& visit) {
+    static constexpr FeatureKind kinds[3][2] = {{FeatureKind::kBack, FeatureKind::kFront},
+                                                {FeatureKind::kRight, FeatureKind::kLeft},
+                                                {FeatureKind::kBottom, FeatureKind::kTop}};
+    for (int a = 0; a < 3; ++a) {
+      for (int s = 0; s < 2; ++s) {
+        const double sign = s == 0 ? -1.0 : 1.0;
+        Eigen::Vector3d n = Eigen::Vector3d::Zero();
+        n[a] = sign;
+        visit(std::abs(half[a] - sign * p_B[a]), n, kinds[a][s]);
+      }
     }
-  }
-  return Choose(c, normal_B, tolerance);
+  };
+  return Choose<FeatureKind>(each, normal_B, tolerance);
 }
 
 PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
@@ -552,29 +551,33 @@ PieceFeature ClassifyPoint(const Part& part, const CollisionPiece& piece,
         rho > 0 ? Eigen::Vector3d(p_C.x() / rho, p_C.y() / rho, 0) : Eigen::Vector3d::UnitX();
     const double h = piece.half_length;
     const double ch = piece.chamfer;
-    std::vector<Candidate<FeatureKind>> c = {
-        {std::abs(prim.radius - rho) + std::max(0.0, std::abs(p_C.z()) - (h - ch)), radial,
-         FeatureKind::kSide},
-        {std::abs(h - p_C.z()), Eigen::Vector3d::UnitZ(), FeatureKind::kTop},
-        {std::abs(h + p_C.z()), -Eigen::Vector3d::UnitZ(), FeatureKind::kBottom}};
-    if (ch > 0) {
-      // The chamfers' cones, rho + |z| = r + h - c, belong to their ends.
-      const double off =
-          std::abs(rho + std::abs(p_C.z()) - (prim.radius + h - ch)) / std::sqrt(2.0);
-      const double zs = p_C.z() < 0 ? -1.0 : 1.0;
-      const Eigen::Vector3d n = (radial + zs * Eigen::Vector3d::UnitZ()).normalized();
-      c.push_back({off, n, zs > 0 ? FeatureKind::kTop : FeatureKind::kBottom});
+    const auto each = [&](const auto& visit) {
+      visit(std::abs(prim.radius - rho) + std::max(0.0, std::abs(p_C.z()) - (h - ch)), radial,
+            FeatureKind::kSide);
+      visit(std::abs(h - p_C.z()), Eigen::Vector3d::UnitZ(), FeatureKind::kTop);
+      visit(std::abs(h + p_C.z()), -Eigen::Vector3d::UnitZ(), FeatureKind::kBottom);
+      if (ch > 0) {
+        // The chamfers' cones, rho + |z| = r + h - c, belong to their ends.
+        const double off =
+            std::abs(rho + std::abs(p_C.z()) - (prim.radius + h - ch)) / std::sqrt(2.0);
+        const double zs = p_C.z() < 0 ? -1.0 : 1.0;
+        const Eigen::Vector3d n = (radial + zs * Eigen::Vector3d::UnitZ()).normalized();
+        visit(off, n, zs > 0 ? FeatureKind::kTop : FeatureKind::kBottom);
+      }
+    };
+    return {piece.component, Choose<FeatureKind>(each, normal_C, tolerance)};
+  }
+  bool any = false;
+  for (const PieceFace& f : piece.faces) any = any || f.origin.kind != FaceOrigin::Kind::kInternal;
+  if (!any) return {piece.component, FeatureKind::kCenter};
+  const auto each = [&](const auto& visit) {
+    for (const PieceFace& f : piece.faces) {
+      if (f.origin.kind == FaceOrigin::Kind::kInternal) continue;
+      visit(std::abs(f.offset - f.normal_C.dot(p_C)), f.normal_C,
+            PieceFeature{f.origin.component, f.origin.feature});
     }
-    return {piece.component, Choose(c, normal_C, tolerance)};
-  }
-  std::vector<Candidate<PieceFeature>> c;
-  for (const PieceFace& f : piece.faces) {
-    if (f.origin.kind == FaceOrigin::Kind::kInternal) continue;
-    c.push_back({std::abs(f.offset - f.normal_C.dot(p_C)), f.normal_C,
-                 PieceFeature{f.origin.component, f.origin.feature}});
-  }
-  if (c.empty()) return {piece.component, FeatureKind::kCenter};
-  return Choose(c, normal_C, tolerance);
+  };
+  return Choose<PieceFeature>(each, normal_C, tolerance);
 }
 
 }  // namespace lama::physics

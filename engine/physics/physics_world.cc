@@ -840,24 +840,80 @@ struct PhysicsWorld::Impl {
     }
   }
 
+  // CollectContacts's memo of the names of the points of the manifold at each index of the
+  // dispatcher's array: what Surface reads (the bodies, their poses and layouts, each point's
+  // pieces, places and normal) and what it gave. Naming is a pure function of these, so a point
+  // whose inputs are bit-identical to the last step's keeps its names: the points between two
+  // sleeping bodies do not change, and naming them again every step was a third of a step while
+  // the hand moved alone.
+  struct NamedPoint {
+    bool named = false;
+    int index0 = 0;
+    int index1 = 0;
+    btVector3 p0, p1, n;
+    SurfaceId a, b;
+  };
+  struct NamedManifold {
+    int id0 = -1;
+    int id1 = -1;
+    int layout0 = 0;
+    int layout1 = 0;
+    btTransform X0, X1;
+    std::vector<NamedPoint> points;
+  };
+
   void CollectContacts() {
     contacts.clear();
     const int n = dispatcher.getNumManifolds();
+    if (static_cast<int>(named.size()) < n) named.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
       const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
-      const int id0 = m->getBody0()->getUserIndex();
-      const int id1 = m->getBody1()->getUserIndex();
+      const btCollisionObject* o0 = m->getBody0();
+      const btCollisionObject* o1 = m->getBody1();
+      const int id0 = o0->getUserIndex();
+      const int id1 = o1->getUserIndex();
+      const int layout0 = o0->getCollisionShape()->getUserIndex2();
+      const int layout1 = o1->getCollisionShape()->getUserIndex2();
+      NamedManifold& memo = named[static_cast<std::size_t>(i)];
+      const bool same_bodies = memo.id0 == id0 && memo.id1 == id1 && memo.layout0 == layout0 &&
+                               memo.layout1 == layout1 && memo.X0 == o0->getWorldTransform() &&
+                               memo.X1 == o1->getWorldTransform();
+      if (!same_bodies) {
+        memo.id0 = id0;
+        memo.id1 = id1;
+        memo.layout0 = layout0;
+        memo.layout1 = layout1;
+        memo.X0 = o0->getWorldTransform();
+        memo.X1 = o1->getWorldTransform();
+      }
+      if (memo.points.size() < static_cast<std::size_t>(m->getNumContacts()))
+        memo.points.resize(static_cast<std::size_t>(m->getNumContacts()));
       for (int j = 0; j < m->getNumContacts(); ++j) {
         const btManifoldPoint& cp = m->getContactPoint(j);
         if (cp.getDistance() > m->getContactProcessingThreshold()) continue;  // not solved
+        NamedPoint& np = memo.points[static_cast<std::size_t>(j)];
+        const btVector3& p0 = cp.getPositionWorldOnA();
+        const btVector3& p1 = cp.getPositionWorldOnB();
+        const btVector3& normal = cp.m_normalWorldOnB;
+        if (!(same_bodies && np.named && np.index0 == cp.m_index0 && np.index1 == cp.m_index1 &&
+              np.p0 == p0 && np.p1 == p1 && np.n == normal)) {
+          np.named = true;
+          np.index0 = cp.m_index0;
+          np.index1 = cp.m_index1;
+          np.p0 = p0;
+          np.p1 = p1;
+          np.n = normal;
+          np.a = Surface(id0, cp.m_index0, p0, -normal);
+          np.b = Surface(id1, cp.m_index1, p1, normal);
+        }
         Contact c;
-        c.a = Surface(id0, cp.m_index0, cp.getPositionWorldOnA(), -cp.m_normalWorldOnB);
-        c.b = Surface(id1, cp.m_index1, cp.getPositionWorldOnB(), cp.m_normalWorldOnB);
-        c.point_T = FromBtPoint(cp.getPositionWorldOnB());
-        c.normal_T = FromBtDirection(cp.m_normalWorldOnB);
+        c.a = np.a;
+        c.b = np.b;
+        c.point_T = FromBtPoint(p1);
+        c.normal_T = FromBtDirection(normal);
         c.distance_in = cp.getDistance() / kInch;
         c.normal_impulse_ns = cp.getAppliedImpulse() * kNewtonsPerUnitForce;
-        const btVector3 imp = cp.m_normalWorldOnB * cp.getAppliedImpulse() +
+        const btVector3 imp = normal * cp.getAppliedImpulse() +
                               cp.m_lateralFrictionDir1 * cp.m_appliedImpulseLateral1 +
                               cp.m_lateralFrictionDir2 * cp.m_appliedImpulseLateral2;
         c.impulse_on_a_ns = FromBtDirection(imp) * kNewtonsPerUnitForce;
@@ -893,6 +949,7 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<Body>> bodies;
   std::vector<Joint> joints;
   std::vector<Contact> contacts;
+  std::vector<NamedManifold> named;  // CollectContacts's memo
   double time = 0.0;
   long steps = 0;
   double step_wall_s = 0.0;  // Stats

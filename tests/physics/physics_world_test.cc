@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -306,6 +307,32 @@ TEST(PhysicsWorldTest, APartAsleepOnTheTableIsNotTestedAgainstIt) {
   StepFor(&w, 0.5);
   EXPECT_EQ(w.stats().piece_pairs, pairs);
   EXPECT_GT(w.stats().manifolds, 0);  // its contact with the table is kept
+}
+
+// Contact points are named again whenever what names them changes (PhysicsWorld keeps the names
+// of points whose bodies, pieces, places and normals are as they were the step before): a block
+// asleep on the table, turned over where it lies, touches the table with its top.
+TEST(PhysicsWorldTest, APartTurnedOverInPlaceNamesItsOtherFace) {
+  PhysicsWorld w(Scene(), WorldSettings{});
+  const BodyId block = SettledBlockOnTheTable(&w);
+  ASSERT_TRUE(w.asleep(block));
+  const auto faces_on_table = [&] {
+    std::set<std::string> names;
+    for (const Contact& c : w.contacts()) {
+      if (c.a.body == block) names.insert(w.SurfaceName(c.a));
+      if (c.b.body == block) names.insert(w.SurfaceName(c.b));
+    }
+    return names;
+  };
+  StepFor(&w, 0.1);  // asleep, the same points every step
+  EXPECT_EQ(faces_on_table(), std::set<std::string>{"BLOCK/BOX/BOTTOM"});
+  const RigidTransform X = w.Pose(block);
+  w.SetPose(block,
+            RigidTransform(
+                X.rotation() * Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                X.translation()));
+  w.Step();
+  EXPECT_EQ(faces_on_table(), std::set<std::string>{"BLOCK/BOX/TOP"});
 }
 
 // A piece moved within its body (a finger, PhysicsWorld::SetBoxPose) makes its body's lists
