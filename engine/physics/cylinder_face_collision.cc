@@ -3,6 +3,8 @@
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
 #include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <BulletCollision/CollisionDispatch/btManifoldResult.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 
 #include <algorithm>
 #include <cmath>
@@ -62,10 +64,64 @@ void CylinderFaceAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   const btCollisionObjectWrapper* piece = cylinder_is_body0_ ? body1 : body0;
   const ShapeTag* tag = TagOf(piece->getCollisionShape());
   if (!ExactContacts(cylinder, piece, result)) {
+    if (BeyondContact(cylinder, piece)) {
+      // GJK would add nothing: the points the manifold has are refreshed as it would leave them.
+      if (tag != nullptr && tag->settings != nullptr) ++tag->settings->separated_pairs;
+      result->refreshContactPoints();
+      return;
+    }
     if (tag != nullptr && tag->settings != nullptr) ++tag->settings->gjk_pairs;
     fallback_->processCollision(body0, body1, info, result);
     result->refreshContactPoints();
   }
+}
+
+double SupportGap(const btConvexShape& a, const btTransform& X_WA, const btConvexShape& b,
+                  const btTransform& X_WB, const btVector3& n_W) {
+  const btVector3 a_low = X_WA * a.localGetSupportingVertex(X_WA.getBasis().transpose() * -n_W);
+  const btVector3 b_high = X_WB * b.localGetSupportingVertex(X_WB.getBasis().transpose() * n_W);
+  return n_W.dot(a_low - b_high);
+}
+
+bool CylinderFaceAlgorithm::BeyondContact(const btCollisionObjectWrapper* cylinder,
+                                          const btCollisionObjectWrapper* piece) {
+  // GJK's distance is that of two points of the shapes (margins included), so no less than the
+  // gap along any axis; its point is added only when no farther than the breaking threshold. The
+  // small excess covers rounding.
+  const double limit = manifold_->getContactBreakingThreshold() * (1.0 + 1e-6);
+  const auto* pin = static_cast<const btConvexShape*>(cylinder->getCollisionShape());
+  const auto* hull = static_cast<const btConvexShape*>(piece->getCollisionShape());
+  const btTransform& X_WY = cylinder->getWorldTransform();
+  const btTransform& X_WC = piece->getWorldTransform();
+  const btMatrix3x3& R_WC = X_WC.getBasis();
+  if (has_axis_ && SupportGap(*pin, X_WY, *hull, X_WC, R_WC * axis_C_) > limit) return true;
+  has_axis_ = false;
+  // A pair with points is touching, or nearly: GJK's case, without a second run for an axis.
+  if (manifold_->getNumContacts() > 0) return false;
+
+  struct Closest : btDiscreteCollisionDetectorInterface::Result {
+    bool found = false;
+    btVector3 normal_W;  // from the piece to the pin
+    void setShapeIdentifiersA(int, int) override {}
+    void setShapeIdentifiersB(int, int) override {}
+    void addContactPoint(const btVector3& normal_on_b, const btVector3&, btScalar) override {
+      found = true;
+      normal_W = normal_on_b;
+    }
+  } closest;
+  btVoronoiSimplexSolver simplex;
+  btGjkPairDetector gjk(pin, hull, &simplex, nullptr);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA = X_WY;
+  input.m_transformB = X_WC;
+  input.m_maximumDistanceSquared = BT_LARGE_FLOAT;
+  gjk.getClosestPoints(input, closest, nullptr);
+  if (!closest.found || !(closest.normal_W.length2() > 0.5)) return false;
+  const btVector3 n_W = closest.normal_W.normalized();
+  if (!(SupportGap(*pin, X_WY, *hull, X_WC, n_W) > limit)) return false;
+  has_axis_ = true;
+  axis_C_ = R_WC.transpose() * n_W;
+  return true;
 }
 
 bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylinder_wrap,

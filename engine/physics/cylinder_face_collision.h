@@ -22,6 +22,13 @@ class btConvexPenetrationDepthSolver;
 
 namespace lama::physics {
 
+// The gap between convex shapes a and b along the unit `n_W` (pointing from b to a), margins
+// included: how far a's lowest point along it lies beyond b's highest. No more than their distance
+// (GJK's, which is that of two points of the shapes) for any axis; equal to it for the axis
+// through their closest points; not positive when they overlap.
+double SupportGap(const btConvexShape& a, const btTransform& X_WA, const btConvexShape& b,
+                  const btTransform& X_WB, const btVector3& n_W);
+
 class CylinderFaceAlgorithm : public btActivatingCollisionAlgorithm {
  public:
   CylinderFaceAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
@@ -55,8 +62,15 @@ class CylinderFaceAlgorithm : public btActivatingCollisionAlgorithm {
   // Adds the exact contacts and returns true, or returns false to leave the pair to GJK.
   bool ExactContacts(const btCollisionObjectWrapper* cylinder,
                      const btCollisionObjectWrapper* piece, btManifoldResult* result);
+  // Whether the pin and the piece are farther apart than the manifold's contact breaking
+  // threshold, where GJK would add no point: shown by the axis that last separated them (kept in
+  // the piece's frame), or by a GJK run for one when the manifold is empty.
+  bool BeyondContact(const btCollisionObjectWrapper* cylinder,
+                     const btCollisionObjectWrapper* piece);
 
   btPersistentManifold* manifold_ = nullptr;
+  bool has_axis_ = false;
+  btVector3 axis_C_{0, 0, 1};  // in the piece's frame
   btConvexConvexAlgorithm* fallback_ = nullptr;
   bool cylinder_is_body0_ = true;
 };

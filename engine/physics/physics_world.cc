@@ -1311,6 +1311,7 @@ PhysicsWorld::Stats PhysicsWorld::stats() const {
   s.points = static_cast<int>(impl_->contacts.size());
   s.exact_pairs = impl_->cs.exact_pairs;
   s.gjk_pairs = impl_->cs.gjk_pairs;
+  s.separated_pairs = impl_->cs.separated_pairs;
   s.piece_pairs = impl_->cs.piece_pairs;
   s.pair_lists = impl_->cs.pair_lists;
   s.steps = impl_->steps;

@@ -139,14 +139,15 @@ class PhysicsWorld {
 
   // Work counters, for benchmarks and docs.
   struct Stats {
-    int manifolds = 0;     // contact manifolds after the last step
-    int points = 0;        // contact points after the last step
-    long exact_pairs = 0;  // pin/hole-face pairs solved exactly, since the start
-    long gjk_pairs = 0;    // pin/hole-face pairs left to GJK, since the start
-    long piece_pairs = 0;  // pairs of pieces put to the collision filter, since the start
-    long pair_lists = 0;   // lists of piece pairs made for two bodies (compound_pair_collision.h)
-    int awake = 0;         // bodies awake (moving or kinematic, not asleep) after the last step
-    int riding = 0;        // parts riding with a carried part now
+    int manifolds = 0;         // contact manifolds after the last step
+    int points = 0;            // contact points after the last step
+    long exact_pairs = 0;      // pin/hole-face pairs solved exactly, since the start
+    long gjk_pairs = 0;        // pin/hole-face pairs left to GJK, since the start
+    long separated_pairs = 0;  // ... and those shown beyond any contact, GJK spared
+    long piece_pairs = 0;      // pairs of pieces put to the collision filter, since the start
+    long pair_lists = 0;  // lists of piece pairs made for two bodies (compound_pair_collision.h)
+    int awake = 0;        // bodies awake (moving or kinematic, not asleep) after the last step
+    int riding = 0;       // parts riding with a carried part now
     // Steps since the start and the wall time spent in them (Step(), the whole of it), all and
     // those that ended with more than kBusyManifolds manifolds: where parts slide in each other's
     // holes (docs/run.md, Speed).
