@@ -143,7 +143,7 @@ class PhysicsWorld {
     int points = 0;            // contact points after the last step
     long exact_pairs = 0;      // pin/hole-face pairs solved exactly, since the start
     long gjk_pairs = 0;        // pin/hole-face pairs left to GJK, since the start
-    long separated_pairs = 0;  // ... and those shown beyond any contact, GJK spared
+    long separated_pairs = 0;  // ... and those spared it: shown beyond any contact
     long piece_pairs = 0;      // pairs of pieces put to the collision filter, since the start
     long pair_lists = 0;  // lists of piece pairs made for two bodies (compound_pair_collision.h)
     int awake = 0;        // bodies awake (moving or kinematic, not asleep) after the last step

@@ -34,7 +34,7 @@ struct CollisionSettings {
   // pairs of compound pieces the collision filter was asked about (collision_hooks.h).
   mutable long exact_pairs = 0;
   mutable long gjk_pairs = 0;
-  mutable long separated_pairs = 0;  // ... and those GJK was spared: beyond any contact
+  mutable long separated_pairs = 0;  // ... and those spared it: shown beyond any contact
   mutable long piece_pairs = 0;
   mutable long pair_lists = 0;  // lists of piece pairs made (compound_pair_collision.h)
 };
