@@ -167,6 +167,10 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
   Point points[8];
   int count = 0;
   bool any_face = false;
+  // How far the pin's side goes on past the edges of slanted faces it is not clear of, and the
+  // largest tilt of the pin to a bore face (as ua).
+  double past_edge = std::numeric_limits<double>::infinity();
+  double max_ua = 0.0;
   for (int fi : piece.hole_faces) {
     const PieceFace& face = piece.faces[static_cast<std::size_t>(fi)];
     const btVector3 n_out = Bt(face.normal_C);  // out of the piece: into the hole
@@ -190,11 +194,23 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
       if (s0 <= s1) {
         const double deepest =
             std::max(u.dot(c + a * s0), u.dot(c + a * s1)) + r * (u - a * ua).length();
-        if (w - deepest < 3.0 * cs.exact_threshold + cs.exact_edge_tolerance) return false;
+        if (w - deepest < 3.0 * cs.exact_threshold + cs.exact_edge_tolerance) {
+          // Not clear. The pin goes deeper into the material along a where ua > 0, so its
+          // deepest point over the face is at the face's end that way: the chamfer's edge with
+          // the bore. Where the pin's side goes on past that edge into the bore, only the edge
+          // can be touched, and it is also the edge of the piece's bore face, whose exact
+          // contact holds the pin there (checked after the loop: the piece has one, and the
+          // pin goes on far enough that its end's rim cannot be what touches). Otherwise the
+          // pin's end is on the chamfer: GJK's case.
+          const double beyond = ua > 0 ? h - p1 : h + p0;
+          if (!(beyond > 10.0 * cs.exact_edge_tolerance)) return false;
+          past_edge = std::min(past_edge, beyond);
+        }
       }
       continue;
     }
     any_face = true;
+    max_ua = std::max(max_ua, std::abs(ua));
     const btVector3 e = (u - a * ua).normalized();
     const btVector3 base = c + e * r;  // the generator nearest the face: L(t) = base + t a
     // Clip the generator to the face's polygon (its prism along the normal): to the edges along the
@@ -269,6 +285,8 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
     }
   }
   if (!any_face) return false;
+  // The pin's end's rim reaches r |ua| along the bore from the end's centre (as end_clear above).
+  if (past_edge < 2.0 * r * max_ua + 10.0 * cs.exact_edge_tolerance) return false;
   ++cs.exact_pairs;
 
   const btCollisionObject* cyl_object = cylinder_wrap->getCollisionObject();

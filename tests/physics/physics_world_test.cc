@@ -387,16 +387,20 @@ TEST(PhysicsWorldTest, StatsCountAndTimeEveryStep) {
 // for half a second: how far its leading end gets, along the hole from its center (the far boss's
 // cavity mouth is at -0.2345, its bore beyond). A free pin so pushed that enters the bore runs on
 // through it.
-double PinTipAfterPush(const SceneModel& s, double force_n) {
-  PhysicsWorld w(s, WorldSettings{});
+// The piston crown down, fixed, its pin-hole along T's x, centered at (0, 0, 1).
+void AddPistonWithItsPinHoleAlongX(PhysicsWorld* w, const SceneModel& s) {
   const Part& p = s.part(s.FindPart("PISTON"));
   const Component& hole = p.component(p.FindComponent("PIN-HOLE"));
-  // The piston crown down, fixed, its pin-hole along T's x, centered at (0, 0, 1).
   const Eigen::Matrix3d crown_down = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).matrix();
   const Eigen::Vector3d hole_T(0, 0, 1);
-  w.SetKind(w.AddPart(s.FindPart("PISTON"),
-                      RigidTransform(crown_down, hole_T - crown_down * hole.X_PC.translation())),
-            BodyKind::kKinematic);
+  w->SetKind(w->AddPart(s.FindPart("PISTON"),
+                        RigidTransform(crown_down, hole_T - crown_down * hole.X_PC.translation())),
+             BodyKind::kKinematic);
+}
+
+double PinTipAfterPush(const SceneModel& s, double force_n) {
+  PhysicsWorld w(s, WorldSettings{});
+  AddPistonWithItsPinHoleAlongX(&w, s);
   // The pin in the near boss, its tip 0.0345 in short of the far mouth: its weight, off the boss,
   // tips it down in the boss's clearance (2 x 0.0005 / 0.06 rad, 0.008 in at the far mouth).
   const Eigen::Matrix3d along_x = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
@@ -426,6 +430,46 @@ TEST(PhysicsWorldTest, TheFarBossChamferLeadsTheDroopingPinIn) {
   piston.components[static_cast<std::size_t>(piston.FindComponent("PIN-HOLE"))]
       .primitive.mouth_chamfer = 0.0;
   EXPECT_GT(PinTipAfterPush(sharp, 0.02), -0.2345 - 0.001);
+}
+
+// The pin lying in both bosses, through the far boss's chamfered cavity mouth: where its side
+// passes the chamfer's edge with the bore, only that edge can touch it, and the piece's bore face
+// holds it there exactly, as a sharp mouth's does: GJK is left nothing to do.
+struct PinInBosses {
+  double drop = 0.0;
+  long gjk_pairs = 0;  // over the last 0.1 s
+};
+PinInBosses LayPinInBosses(const SceneModel& s) {
+  PhysicsWorld w(s, WorldSettings{});
+  AddPistonWithItsPinHoleAlongX(&w, s);
+  // Centred: its ends 0.275 in from the centre, 0.0255 in past the far chamfer's edge (0.2495).
+  const Eigen::Matrix3d along_x = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
+  const BodyId pin =
+      w.AddPart(s.FindPart("PISTON-PIN"), RigidTransform(along_x, Eigen::Vector3d(0, 0, 1)));
+  w.SetSleepAllowed(pin, false);
+  StepFor(&w, 0.2);
+  const long gjk_before = w.stats().gjk_pairs;
+  StepFor(&w, 0.1);
+  PinInBosses out;
+  out.gjk_pairs = w.stats().gjk_pairs - gjk_before;
+  out.drop = w.Pose(pin).translation().z() - 1.0;
+  return out;
+}
+
+TEST(PhysicsWorldTest, APinPassingAChamferedMouthRestsOnTheBoreExactly) {
+  const std::string dir = std::string(LAMA_SOURCE_DIR) + "/scenes";
+  const SceneModel shipped = LoadScene(dir + "/enya15_parts.yaml");
+  SceneModel sharp = shipped;
+  Part& piston = sharp.parts[static_cast<std::size_t>(sharp.FindPart("PISTON"))];
+  piston.components[static_cast<std::size_t>(piston.FindComponent("PIN-HOLE"))]
+      .primitive.mouth_chamfer = 0.0;
+  const PinInBosses chamfered = LayPinInBosses(shipped);
+  const PinInBosses square = LayPinInBosses(sharp);
+  EXPECT_EQ(chamfered.gjk_pairs, 0);
+  EXPECT_EQ(square.gjk_pairs, 0);
+  // It lies on the bores' bottoms: down by the radial clearance, either way.
+  EXPECT_NEAR(chamfered.drop, -0.0005, 2e-5);
+  EXPECT_NEAR(chamfered.drop, square.drop, 2e-6);
 }
 
 TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
