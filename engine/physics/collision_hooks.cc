@@ -16,12 +16,12 @@ namespace {
 // True when one of `a`'s planes has all of `b` outside it by more than the contact threshold plus
 // what b can close on that plane in a step and a half (its velocity relative to a along the plane's
 // normal, and both bodies' turning).
-bool SeparatedByPlaneOf(const ShapeTag& a, const btCollisionShape* b_shape, const ShapeTag& b) {
+// X_WA and X_WB are a's and b's world transforms.
+bool SeparatedByPlaneOf(const ShapeTag& a, const btTransform& X_WA, const btCollisionShape* b_shape,
+                        const ShapeTag& b, const btTransform& X_WB) {
   if (a.plane_normals.empty() || !b_shape->isConvex()) return false;
   const CollisionSettings& cs = *a.settings;
   const btConvexShape* b_convex = static_cast<const btConvexShape*>(b_shape);
-  const btTransform X_WA = a.WorldTransform();
-  const btTransform X_WB = b.WorldTransform();
   const btTransform X_AB = X_WA.inverseTimes(X_WB);
   const btMatrix3x3 R_BA = X_AB.getBasis().transpose();
   const btRigidBody* ra = btRigidBody::upcast(a.object);
@@ -75,13 +75,22 @@ bool OnContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int
 
 }  // namespace
 
-bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
+bool ShapesMayTouch(const btCollisionShape* a, const btTransform& X_WA, const btCollisionShape* b,
+                    const btTransform& X_WB) {
   const ShapeTag* ta = TagOf(a);
   const ShapeTag* tb = TagOf(b);
   if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return true;
   ++ta->settings->piece_pairs;
   if (ta->ignore_body == tb->body || tb->ignore_body == ta->body) return false;
-  return !SeparatedByPlaneOf(*ta, b, *tb) && !SeparatedByPlaneOf(*tb, a, *ta);
+  return !SeparatedByPlaneOf(*ta, X_WA, b, *tb, X_WB) &&
+         !SeparatedByPlaneOf(*tb, X_WB, a, *ta, X_WA);
+}
+
+bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
+  const ShapeTag* ta = TagOf(a);
+  const ShapeTag* tb = TagOf(b);
+  if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return true;
+  return ShapesMayTouch(a, ta->WorldTransform(), b, tb->WorldTransform());
 }
 
 void InstallCollisionHooks(double contact_breaking_threshold, double deactivation_time) {

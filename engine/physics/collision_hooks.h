@@ -18,5 +18,9 @@ void InstallCollisionHooks(double contact_breaking_threshold, double deactivatio
 // Culling: false when a plane of one shape separates the other by more than the pair's reach.
 // Exposed for tests.
 bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b);
+// The same, given the shapes' world transforms (the child transforms of two compounds the caller
+// has made for the narrow phase): the same answer, without making them again.
+bool ShapesMayTouch(const btCollisionShape* a, const btTransform& X_WA, const btCollisionShape* b,
+                    const btTransform& X_WB);
 
 }  // namespace lama::physics

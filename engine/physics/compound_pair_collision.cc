@@ -9,6 +9,7 @@
 #include <cmath>
 #include <new>
 
+#include "engine/physics/collision_hooks.h"
 #include "engine/physics/shape_tag.h"
 
 namespace lama::physics {
@@ -204,8 +205,10 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
       Release(p);
       continue;
     }
+    // The world's culling (collision_hooks.h), the hook Bullet's compound pairs call when it is
+    // installed, given the pieces' transforms made above.
     if (gCompoundCompoundChildShapePairCallback != nullptr &&
-        !gCompoundCompoundChildShapePairCallback(shape0, shape1)) {
+        !ShapesMayTouch(shape0, X_W0c, shape1, X_W1c)) {
       continue;
     }
     const btCollisionObjectWrapper wrap0(body0, shape0, body0->getCollisionObject(), X_W0c, -1,

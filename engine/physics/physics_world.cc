@@ -41,9 +41,15 @@ struct Body {
   std::vector<BoxSpec> boxes;                             // box bodies: one per child
   std::unique_ptr<btRigidBody> rb;
   btTransform X_RB = btTransform::getIdentity();  // centre-of-mass frame B in R (Bullet units)
-  double radius = 0.0;                            // bounding sphere about B (Bullet units)
-  double mass = 0.0;                              // true mass (kg)
-  btVector3 inertia{0, 0, 0};                     // true principal inertia (kg mm^2)
+  // Pose()'s last answer and the world transform it was made from. The robot asks for its hand's
+  // pose several times a step; it is made again only when the body has moved (== on the transform
+  // is exact, and X_RB does not change).
+  mutable btTransform pose_from;
+  mutable RigidTransform pose;
+  mutable bool pose_known = false;
+  double radius = 0.0;         // bounding sphere about B (Bullet units)
+  double mass = 0.0;           // true mass (kg)
+  btVector3 inertia{0, 0, 0};  // true principal inertia (kg mm^2)
   double inertia_scale = 1.0;
   bool gravity = true;
   bool may_sleep = true;
@@ -492,6 +498,16 @@ struct PhysicsWorld::Impl {
   // its window open, and the island is put to sleep when every dynamic body in it has rested. (Put
   // to sleep one by one, a rod hanging on a pin inside a piston, and the piston, each rested every
   // 0.25 s a few steps apart and were woken each time by the other: they never slept.)
+  // What a tagged shape's body can move in a step: from step_travel, made at the start of Step(),
+  // for the world's bodies.
+  double Travel(const ShapeTag* t, double dt) const {
+    const int i = t->object->getUserIndex();
+    if (i >= 0 && i < static_cast<int>(step_travel.size()) &&
+        bodies[static_cast<std::size_t>(i)]->rb.get() == t->object)
+      return step_travel[static_cast<std::size_t>(i)];
+    return StepTravel(t->object, t->body_radius, dt);
+  }
+
   void PutRestingPartsToSleep() {
     const double reach = settings.rest_distance_in * kInch;
     // Reused from step to step (this runs after every step).
@@ -924,6 +940,7 @@ struct PhysicsWorld::Impl {
 
   const SceneModel& scene;
   WorldSettings settings;
+  std::vector<double> step_travel;       // Step(): what each body can move in this step
   std::vector<int> rest_group;           // PutRestingPartsToSleep's scratch: each body's island
   std::vector<char> rest_done;           // ... whether the body has rested
   std::vector<char> rest_group_done;     // ... whether every body of the island has
@@ -1090,7 +1107,13 @@ BodyId PhysicsWorld::AddBoxes(const BoxBodySpec& spec) {
 
 RigidTransform PhysicsWorld::Pose(BodyId id) const {
   const Body& b = impl_->body(id);
-  return FromBt(b.rb->getWorldTransform() * b.X_RB.inverse());
+  const btTransform& X_TB = b.rb->getWorldTransform();
+  if (!b.pose_known || !(b.pose_from == X_TB)) {
+    b.pose = FromBt(X_TB * b.X_RB.inverse());
+    b.pose_from = X_TB;
+    b.pose_known = true;
+  }
+  return b.pose;
 }
 
 Eigen::Vector3d PhysicsWorld::Velocity(BodyId id) const {
@@ -1274,7 +1297,12 @@ void PhysicsWorld::Step() {
   const double dt = w.settings.time_step_s;
   const double base = w.settings.solver_contact_distance_in * kInch;
   double fastest = 0.0;
-  for (auto& b : w.bodies) fastest = std::max(fastest, StepTravel(b->rb.get(), b->radius, dt));
+  std::vector<double>& travel = w.step_travel;  // per body, for the manifolds below
+  travel.resize(w.bodies.size());
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) {
+    travel[i] = StepTravel(w.bodies[i]->rb.get(), w.bodies[i]->radius, dt);
+    fastest = std::max(fastest, travel[i]);
+  }
   gContactBreakingThreshold = w.cs.cull_distance + 3.0 * fastest;
   for (auto& b : w.bodies) b->rb->setContactProcessingThreshold(base + 4.0 * fastest);
   for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
@@ -1282,10 +1310,10 @@ void PhysicsWorld::Step() {
     const ShapeTag* t0 = TagOf(m->getBody0()->getCollisionShape());
     const ShapeTag* t1 = TagOf(m->getBody1()->getCollisionShape());
     if (t0 == nullptr || t1 == nullptr) continue;
-    const double closing =
-        StepTravel(t0->object, t0->body_radius, dt) + StepTravel(t1->object, t1->body_radius, dt);
-    m->setContactProcessingThreshold(base + 2.0 * closing);
-    m->setContactBreakingThreshold(ReachDistance(w.cs, *t0, *t1));
+    const double travel0 = w.Travel(t0, dt);
+    const double travel1 = w.Travel(t1, dt);
+    m->setContactProcessingThreshold(base + 2.0 * (travel0 + travel1));
+    m->setContactBreakingThreshold(ReachDistance(w.cs, travel0, travel1));
   }
   w.world.stepSimulation(w.settings.time_step_s, 0, w.settings.time_step_s);
   for (Joint& j : w.joints) {

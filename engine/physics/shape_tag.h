@@ -74,9 +74,12 @@ inline double StepTravel(const btCollisionObject* object, double radius, double 
 // The distance within which two bodies' pieces are paired and contacts made: the contact
 // threshold plus what they can close in a step and a half, so that an approaching contact is made
 // (and solved) the step before it is reached instead of being found already penetrating.
+inline double ReachDistance(const CollisionSettings& cs, double travel_a, double travel_b) {
+  return cs.cull_distance + 1.5 * (travel_a + travel_b);
+}
 inline double ReachDistance(const CollisionSettings& cs, const ShapeTag& a, const ShapeTag& b) {
-  return cs.cull_distance + 1.5 * (StepTravel(a.object, a.body_radius, cs.time_step) +
-                                   StepTravel(b.object, b.body_radius, cs.time_step));
+  return ReachDistance(cs, StepTravel(a.object, a.body_radius, cs.time_step),
+                       StepTravel(b.object, b.body_radius, cs.time_step));
 }
 
 }  // namespace lama::physics
