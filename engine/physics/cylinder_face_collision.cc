@@ -124,14 +124,38 @@ bool CylinderFaceAlgorithm::BeyondContact(const btCollisionObjectWrapper* cylind
   return true;
 }
 
+std::vector<HoleFace> MakeHoleFaces(const CollisionPiece& piece) {
+  std::vector<HoleFace> out;
+  for (int fi : piece.hole_faces) {
+    const PieceFace& face = piece.faces[static_cast<std::size_t>(fi)];
+    HoleFace hf;
+    hf.n_out = Bt(face.normal_C);
+    hf.w = -face.offset * kUnitsPerInch;
+    for (const Eigen::Vector3d& v : face.polygon_C) hf.polygon.push_back(Bt(v) * kUnitsPerInch);
+    const std::size_t m = hf.polygon.size();
+    btVector3 g(0, 0, 0);
+    for (const btVector3& v : hf.polygon) g += v;
+    hf.centroid = g / static_cast<double>(m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const btVector3& vi = hf.polygon[i];
+      const btVector3& vj = hf.polygon[(i + 1) % m];
+      btVector3 inward = hf.n_out.cross(vj - vi);
+      if (inward.dot(hf.centroid - vi) < 0) inward = -inward;
+      hf.inward.push_back(inward);
+      hf.along.push_back((vj - vi).normalized());
+    }
+    out.push_back(std::move(hf));
+  }
+  return out;
+}
+
 bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylinder_wrap,
                                           const btCollisionObjectWrapper* piece_wrap,
                                           btManifoldResult* result) {
   const ShapeTag* tag = TagOf(piece_wrap->getCollisionShape());
   if (tag == nullptr || tag->piece == nullptr || tag->settings == nullptr) return false;
   const CollisionSettings& cs = *tag->settings;
-  const CollisionPiece& piece = *tag->piece;
-  if (!cs.exact_enabled || piece.hole_faces.empty()) return false;
+  if (!cs.exact_enabled || tag->hole_faces.empty()) return false;
 
   // The pin: a Bullet cylinder, or a chamfered one (chamfered_cylinder_shape.h) whose side - the
   // generator's extent - ends c short of each end.
@@ -171,11 +195,10 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
   // largest tilt of the pin to a bore face (as ua).
   double past_edge = std::numeric_limits<double>::infinity();
   double max_ua = 0.0;
-  for (int fi : piece.hole_faces) {
-    const PieceFace& face = piece.faces[static_cast<std::size_t>(fi)];
-    const btVector3 n_out = Bt(face.normal_C);  // out of the piece: into the hole
+  for (const HoleFace& face : tag->hole_faces) {
+    const btVector3& n_out = face.n_out;  // out of the piece: into the hole
     const btVector3 u = -n_out;
-    const double w = -face.offset * kUnitsPerInch;  // u . x on the face
+    const double w = face.w;  // u . x on the face
     const double ua = u.dot(a);
     if (std::abs(ua) > max_sin) {
       if (std::abs(ua) >= std::cos(cs.exact_max_tilt)) continue;  // a blind hole's bottom
@@ -184,8 +207,8 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
       // its deepest point into the material is short of the face's plane by a margin.
       double p0 = std::numeric_limits<double>::infinity();
       double p1 = -p0;
-      for (const Eigen::Vector3d& v : face.polygon_C) {
-        const double p = a.dot(Bt(v) * kUnitsPerInch) - a.dot(c);
+      for (const btVector3& v : face.polygon) {
+        const double p = a.dot(v) - a.dot(c);
         p0 = std::min(p0, p);
         p1 = std::max(p1, p);
       }
@@ -219,16 +242,11 @@ bool CylinderFaceAlgorithm::ExactContacts(const btCollisionObjectWrapper* cylind
     double l1 = h;
     double e0 = -std::numeric_limits<double>::infinity();
     double e1 = std::numeric_limits<double>::infinity();
-    const std::size_t m = face.polygon_C.size();
-    btVector3 g(0, 0, 0);
-    for (const Eigen::Vector3d& v : face.polygon_C) g += Bt(v) * kUnitsPerInch;
-    g /= static_cast<double>(m);
+    const std::size_t m = face.polygon.size();
     for (std::size_t i = 0; i < m; ++i) {
-      const btVector3 vi = Bt(face.polygon_C[i]) * kUnitsPerInch;
-      const btVector3 vj = Bt(face.polygon_C[(i + 1) % m]) * kUnitsPerInch;
-      btVector3 inward = n_out.cross(vj - vi);
-      if (inward.dot(g - vi) < 0) inward = -inward;
-      const bool along = std::abs((vj - vi).normalized().dot(a)) > 0.7;
+      const btVector3& vi = face.polygon[i];
+      const btVector3& inward = face.inward[i];
+      const bool along = std::abs(face.along[i].dot(a)) > 0.7;
       double& lo = along ? l0 : e0;
       double& hi = along ? l1 : e1;
       const double k = inward.dot(a);

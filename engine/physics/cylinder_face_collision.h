@@ -17,6 +17,10 @@
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <vector>
+
+#include "engine/physics/shape_tag.h"
+
 class btConvexConvexAlgorithm;
 class btConvexPenetrationDepthSolver;
 
@@ -28,6 +32,9 @@ namespace lama::physics {
 // through their closest points; not positive when they overlap.
 double SupportGap(const btConvexShape& a, const btTransform& X_WA, const btConvexShape& b,
                   const btTransform& X_WB, const btVector3& n_W);
+
+// The hole faces of `piece` as the exact contact uses them (shape_tag.h).
+std::vector<HoleFace> MakeHoleFaces(const CollisionPiece& piece);
 
 class CylinderFaceAlgorithm : public btActivatingCollisionAlgorithm {
  public:

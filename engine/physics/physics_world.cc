@@ -1071,7 +1071,10 @@ BodyId PhysicsWorld::AddPart(int part_index, const RigidTransform& X_TP,
                std::move(offsets));
   }
   // The pieces vector no longer grows: point the tags at their pieces.
-  for (std::size_t i = 0; i < b.tags.size(); ++i) b.tags[i]->piece = &b.pieces[i];
+  for (std::size_t i = 0; i < b.tags.size(); ++i) {
+    b.tags[i]->piece = &b.pieces[i];
+    b.tags[i]->hole_faces = MakeHoleFaces(b.pieces[i]);
+  }
   const btVector3 inertia(moments.x() * kInch * kInch, moments.y() * kInch * kInch,
                           moments.z() * kInch * kInch);
   w.Finish(b, ToBt(X_TP * X_PB), mp.mass_kg, inertia);

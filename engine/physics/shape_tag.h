@@ -39,6 +39,19 @@ struct CollisionSettings {
   mutable long pair_lists = 0;  // lists of piece pairs made (compound_pair_collision.h)
 };
 
+// A hole face of a piece (part_pieces.h) in Bullet units, made once for the exact pin-in-hole
+// contact (cylinder_face_collision.h: MakeHoleFaces), which works from these at every call.
+struct HoleFace {
+  btVector3 n_out{0, 0, 1};        // unit, out of the piece: into the hole
+  double w = 0.0;                  // -n_out . x on the face
+  std::vector<btVector3> polygon;  // the face's corners, in order
+  btVector3 centroid{0, 0, 0};     // their mean
+  // Per edge, polygon[i] to polygon[i + 1]: the normal in the face's plane pointing into the face,
+  // and the unit along the edge.
+  std::vector<btVector3> inward;
+  std::vector<btVector3> along;
+};
+
 struct ShapeTag {
   const btCollisionObject* object = nullptr;      // the body this shape belongs to
   btTransform X_BS = btTransform::getIdentity();  // the shape in the body's centre-of-mass frame
@@ -47,6 +60,7 @@ struct ShapeTag {
   int component = -1;  // the part component (parts) or the box index (box bodies)
   int material = -1;   // index into the friction table
   const CollisionPiece* piece = nullptr;  // parts: the piece this shape is (faces in C, inches)
+  std::vector<HoleFace> hole_faces;       // ... its piece->hole_faces, in that order
   // Planes n . x <= d of the shape in its own frame (Bullet units), for culling: a box's faces or a
   // piece's faces. Empty for cylinders.
   std::vector<btVector3> plane_normals;
