@@ -491,13 +491,6 @@ struct PhysicsWorld::Impl {
     rb->setAngularVelocity(btVector3(0, 0, 0));
   }
 
-  // The rest rule (WorldSettings::rest_distance_in): a free part that has stayed near one pose for
-  // sleep_after_s may sleep - but only with its whole island. Bullet makes islands of the bodies
-  // whose bounding boxes overlap (the broadphase's pairs; IslandsJoin), and wakes a sleeping body
-  // at the next step if anything in its island is awake. So a part that has rested keeps waiting,
-  // its window open, and the island is put to sleep when every dynamic body in it has rested. (Put
-  // to sleep one by one, a rod hanging on a pin inside a piston, and the piston, each rested every
-  // 0.25 s a few steps apart and were woken each time by the other: they never slept.)
   // What a tagged shape's body can move in a step: from step_travel, made at the start of Step(),
   // for the world's bodies.
   double Travel(const ShapeTag* t, double dt) const {
@@ -508,6 +501,13 @@ struct PhysicsWorld::Impl {
     return StepTravel(t->object, t->body_radius, dt);
   }
 
+  // The rest rule (WorldSettings::rest_distance_in): a free part that has stayed near one pose for
+  // sleep_after_s may sleep - but only with its whole island. Bullet makes islands of the bodies
+  // whose bounding boxes overlap (the broadphase's pairs; IslandsJoin), and wakes a sleeping body
+  // at the next step if anything in its island is awake. So a part that has rested keeps waiting,
+  // its window open, and the island is put to sleep when every dynamic body in it has rested. (Put
+  // to sleep one by one, a rod hanging on a pin inside a piston, and the piston, each rested every
+  // 0.25 s a few steps apart and were woken each time by the other: they never slept.)
   void PutRestingPartsToSleep() {
     const double reach = settings.rest_distance_in * kInch;
     // Reused from step to step (this runs after every step).

@@ -15,7 +15,8 @@
 // exceeds what grip force and friction hold (thesis V.1.4, V.2.3, Fig 5.9).
 //
 // Determinism: one thread, a fixed step, deterministic pair ordering; building the same world from
-// the same inputs and applying the same forces gives bit-identical trajectories.
+// the same inputs and applying the same forces gives bit-identical trajectories. A world is used
+// from one thread at a time, its const calls too (Pose() keeps its last answer).
 
 #include <Eigen/Core>
 #include <memory>
