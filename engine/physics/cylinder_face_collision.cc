@@ -135,12 +135,12 @@ std::vector<HoleFace> MakeHoleFaces(const CollisionPiece& piece) {
     const std::size_t m = hf.polygon.size();
     btVector3 g(0, 0, 0);
     for (const btVector3& v : hf.polygon) g += v;
-    hf.centroid = g / static_cast<double>(m);
+    const btVector3 centroid = g / static_cast<double>(m);  // to tell the edges' inward sides
     for (std::size_t i = 0; i < m; ++i) {
       const btVector3& vi = hf.polygon[i];
       const btVector3& vj = hf.polygon[(i + 1) % m];
       btVector3 inward = hf.n_out.cross(vj - vi);
-      if (inward.dot(hf.centroid - vi) < 0) inward = -inward;
+      if (inward.dot(centroid - vi) < 0) inward = -inward;
       hf.inward.push_back(inward);
       hf.along.push_back((vj - vi).normalized());
     }

@@ -45,7 +45,6 @@ struct HoleFace {
   btVector3 n_out{0, 0, 1};        // unit, out of the piece: into the hole
   double w = 0.0;                  // -n_out . x on the face
   std::vector<btVector3> polygon;  // the face's corners, in order
-  btVector3 centroid{0, 0, 0};     // their mean
   // Per edge, polygon[i] to polygon[i + 1]: the normal in the face's plane pointing into the face,
   // and the unit along the edge.
   std::vector<btVector3> inward;
