@@ -21,7 +21,7 @@ lama_library(lama_physics
   SOURCES physics/convex_polyhedron.cc physics/part_pieces.cc physics/collision_hooks.cc
           physics/cylinder_face_collision.cc physics/compound_pair_collision.cc
           physics/grip_constraint.cc physics/grown_shapes.cc
-          physics/chamfered_cylinder_shape.cc
+          physics/chamfered_cylinder_shape.cc physics/packed_solver.cc
           physics/physics_world.cc
   DEPS lama_model
   PRIVATE_DEPS PkgConfig::BULLET64)

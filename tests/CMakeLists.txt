@@ -50,6 +50,7 @@ add_dependencies(exec_cli_test lama)
 lama_test(physics_test LABEL physics
   SOURCES physics/part_pieces_test.cc physics/physics_world_test.cc physics/robot_parts_test.cc
           physics/cylinder_face_collision_test.cc physics/simulated_robot_test.cc
+          physics/packed_solver_test.cc
   # Bullet too: cylinder_face_collision_test.cc tests a bound of engine/physics's internals.
   DEPS lama_physics lama_sim_robot lama_model PkgConfig::BULLET64)
 lama_test(physics_checks_test LABEL physics

@@ -22,6 +22,7 @@
 #include "engine/physics/cylinder_face_collision.h"
 #include "engine/physics/grip_constraint.h"
 #include "engine/physics/grown_shapes.h"
+#include "engine/physics/packed_solver.h"
 #include "engine/physics/shape_tag.h"
 
 namespace lama::physics {
@@ -86,7 +87,7 @@ struct Body {
 // Bullet scales the rotation of the split impulse (the pass that pushes penetrating bodies apart
 // without adding energy) by one global factor; this solver scales it per body, by `turn_scale`
 // (WorldSettings::split_impulse_turn_erp and held_split_impulse_turn_erp say why).
-class TurnScaledSolver : public btSequentialImpulseConstraintSolver {
+class TurnScaledSolver : public PackedSolver {
  public:
   std::function<double(const btRigidBody&)> turn_scale;
 
