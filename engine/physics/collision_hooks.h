@@ -23,4 +23,25 @@ bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b);
 bool ShapesMayTouch(const btCollisionShape* a, const btTransform& X_WA, const btCollisionShape* b,
                     const btTransform& X_WB);
 
+// ShapesMayTouch in two parts, for callers that remember its answers
+// (compound_pair_collision.h). StartCull counts the pair and answers what needs no geometry:
+enum class CullStart {
+  kMayTouch,  // a shape has no tag: no culling
+  kIgnored,   // one ignores the other's body (the fingers and the part they hold)
+  kPlanes,    // up to the planes
+};
+CullStart StartCull(const btCollisionShape* a, const btCollisionShape* b);
+// The planes' answer, and how far it was from changing, for each shape's planes: by how much the
+// separating plane cleared the other shape, or by how much the plane nearest to separating it
+// fell short (Bullet units; infinite where no plane can separate, or where b's planes were not
+// tried because a's separate).
+struct CullAnswer {
+  bool touch = true;
+  bool culled_by_a = false;  // not touching: a's planes separate (else b's)
+  double slack_a = 0.0;
+  double slack_b = 0.0;
+};
+CullAnswer CullByPlanes(const btCollisionShape* a, const btTransform& X_WA,
+                        const btCollisionShape* b, const btTransform& X_WB);
+
 }  // namespace lama::physics

@@ -115,13 +115,13 @@ void CompoundPairAlgorithm::MakeList(const btCompoundShape& compound0,
         stack.emplace_back(p.a, p.b->childs[1]);
         stack.emplace_back(p.a, p.b->childs[0]);
       } else {
-        pairs_.push_back(PiecePair{p.a->dataAsInt, p.b->dataAsInt, nullptr});
+        pairs_.push_back(PiecePair{p.a->dataAsInt, p.b->dataAsInt, nullptr, CullAnswer{}, -1});
       }
     }
   } else {
     for (int i = 0; i < compound0.getNumChildShapes(); ++i) {
       for (int j = 0; j < compound1.getNumChildShapes(); ++j) {
-        pairs_.push_back(PiecePair{i, j, nullptr});
+        pairs_.push_back(PiecePair{i, j, nullptr, CullAnswer{}, -1});
       }
     }
   }
@@ -141,11 +141,84 @@ void CompoundPairAlgorithm::MakeList(const btCompoundShape& compound0,
   for (PiecePair& p : old) Release(p);
   btVector3 lo;
   btVector3 hi;
+  compound0.getAabb(btTransform::getIdentity(), lo, hi);
+  radius0_ = FarthestCorner(lo, hi);
   compound1.getAabb(btTransform::getIdentity(), lo, hi);
   radius1_ = FarthestCorner(lo, hi);
   listed_X_01_ = X_01;
   listed_ = true;
-  if (const CollisionSettings* cs = SettingsOf(compound0)) ++cs->pair_lists;
+  if (const CollisionSettings* cs = SettingsOf(compound0)) {
+    ++cs->pair_lists;
+    time_step_ = cs->time_step;
+    remember_culling_ = cs->remember_culling;
+  }
+}
+
+CompoundPairAlgorithm::CullState CompoundPairAlgorithm::StateNow(
+    const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+    const btTransform& X_01) const {
+  CullState now;
+  now.X_01 = X_01;
+  now.X_10 = X_01.inverse();
+  now.v_01 = btVector3(0, 0, 0);
+  now.v_10 = btVector3(0, 0, 0);
+  const btRigidBody* r0 = btRigidBody::upcast(body0->getCollisionObject());
+  const btRigidBody* r1 = btRigidBody::upcast(body1->getCollisionObject());
+  const ShapeTag* t0 =
+      TagOf(body0->getCollisionShape()->isCompound()
+                ? static_cast<const btCompoundShape*>(body0->getCollisionShape())->getChildShape(0)
+                : body0->getCollisionShape());
+  const ShapeTag* t1 =
+      TagOf(body1->getCollisionShape()->isCompound()
+                ? static_cast<const btCompoundShape*>(body1->getCollisionShape())->getChildShape(0)
+                : body1->getCollisionShape());
+  if (r0 != nullptr && r1 != nullptr && t0 != nullptr && t1 != nullptr) {
+    // As the culling's own (collision_hooks.cc), for the bodies' frames.
+    now.v_01 = body0->getWorldTransform().getBasis().transpose() *
+               (r1->getLinearVelocity() - r0->getLinearVelocity());
+    now.v_10 = body1->getWorldTransform().getBasis().transpose() *
+               (r0->getLinearVelocity() - r1->getLinearVelocity());
+    now.turning = r0->getAngularVelocity().length() * t0->body_radius +
+                  r1->getAngularVelocity().length() * t1->body_radius;
+  }
+  return now;
+}
+
+bool CompoundPairAlgorithm::CullHolds(const PiecePair& p, const btCollisionShape* shape0,
+                                      const btCollisionShape* shape1, const CullState& now) {
+  if (!remember_culling_ || p.culled_at < 0) return false;
+  Snapshot& snap = snapshots_[static_cast<std::size_t>(p.culled_at % kSnapshots)];
+  if (snap.step != p.culled_at) return false;  // a later step's took its place
+  if (snap.bounds_at != step_) {
+    // A point p of body 1 moves in body 0's frame by (R - R0) p + (t - t0): at most |t - t0|
+    // plus the Frobenius norm of R - R0 times |p|; a point of body 0 in body 1's frame likewise,
+    // by X_10's change (the same norm: R^T - R0^T is (R - R0)^T). A plane's limit moves with the
+    // closing speed along it, a step and a half of its change, and of the turning's. The pieces'
+    // frames are fixed in their bodies', so their relative motion is the bodies'; what they are
+    // worked out from differs from the pieces' own by rounding, far within the 1e-9 spared below.
+    const CullState& then = snap.state;
+    const btMatrix3x3& R = now.X_01.getBasis();
+    const btMatrix3x3& R0 = then.X_01.getBasis();
+    double f2 = 0.0;
+    for (int i = 0; i < 3; ++i) f2 += (R[i] - R0[i]).length2();
+    const double f = std::sqrt(f2);
+    const double reach = 1.5 * time_step_;
+    const double turned = std::abs(now.turning - then.turning);
+    snap.moved0 = (now.X_01.getOrigin() - then.X_01.getOrigin()).length() + f * radius1_ +
+                  reach * ((now.v_01 - then.v_01).length() + turned);
+    snap.moved1 = (now.X_10.getOrigin() - then.X_10.getOrigin()).length() + f * radius0_ +
+                  reach * ((now.v_10 - then.v_10).length() + turned);
+    snap.bounds_at = step_;
+  }
+  // Depths and limits move along a plane's normal: times its length (unit, to rounding).
+  const double bound0 = TagOf(shape0)->plane_normal_length * snap.moved0 * (1 + 1e-9) + 1e-9;
+  const double bound1 = TagOf(shape1)->plane_normal_length * snap.moved1 * (1 + 1e-9) + 1e-9;
+  const CullAnswer& c = p.cull;
+  const bool holds = c.touch         ? bound0 < c.slack_a && bound1 < c.slack_b
+                     : c.culled_by_a ? bound0 < c.slack_a
+                                     : bound1 < c.slack_b;
+  if (holds) ++TagOf(shape0)->settings->culling_remembered;
+  return holds;
 }
 
 void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* body0,
@@ -190,6 +263,9 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   const btCollisionObjectWrapper* saved1 = result->getBody1Wrap();
   const double threshold = result->m_closestPointDistanceThreshold;
   const btVector3 grow(threshold, threshold, threshold);
+  ++step_;
+  CullState now;
+  bool have_now = false;
   for (PiecePair& p : pairs_) {
     const btCollisionShape* shape0 = compound0.getChildShape(p.child0);
     const btCollisionShape* shape1 = compound1.getChildShape(p.child1);
@@ -207,9 +283,27 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     }
     // The world's culling (collision_hooks.h), the hook Bullet's compound pairs call when it is
     // installed, given the pieces' transforms made above.
-    if (gCompoundCompoundChildShapePairCallback != nullptr &&
-        !ShapesMayTouch(shape0, X_W0c, shape1, X_W1c)) {
-      continue;
+    // Its answer is remembered while it cannot have changed (CullHolds).
+    if (gCompoundCompoundChildShapePairCallback != nullptr) {
+      const CullStart start = StartCull(shape0, shape1);
+      if (start == CullStart::kIgnored) continue;
+      if (start == CullStart::kPlanes) {
+        if (!have_now) {
+          now = StateNow(body0, body1, X_01);
+          have_now = true;
+        }
+        if (!CullHolds(p, shape0, shape1, now)) {
+          p.cull = CullByPlanes(shape0, X_W0c, shape1, X_W1c);
+          p.culled_at = step_;
+          Snapshot& snap = snapshots_[static_cast<std::size_t>(step_ % kSnapshots)];
+          if (snap.step != step_) {
+            snap.step = step_;
+            snap.state = now;
+            snap.bounds_at = -1;
+          }
+        }
+        if (!p.cull.touch) continue;
+      }
     }
     const btCollisionObjectWrapper wrap0(body0, shape0, body0->getCollisionObject(), X_W0c, -1,
                                          p.child0);

@@ -17,7 +17,10 @@
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <array>
 #include <vector>
+
+#include "engine/physics/collision_hooks.h"
 
 namespace lama::physics {
 
@@ -50,7 +53,32 @@ class CompoundPairAlgorithm : public btActivatingCollisionAlgorithm {
     int child0 = -1;
     int child1 = -1;
     btCollisionAlgorithm* algorithm = nullptr;  // while the pair's boxes overlap
+    // The culling's last answer (collision_hooks.h) and the step it was made at (step_), whose
+    // state snapshots_ holds while it is one of their last kSnapshots.
+    CullAnswer cull;
+    long culled_at = -1;
   };
+  // The two bodies as the culling sees them at one step: body 1 in body 0's frame and back, each
+  // one's velocity relative to the other in the other's frame, their turning speeds times their
+  // radii.
+  struct CullState {
+    btTransform X_01;
+    btTransform X_10;
+    btVector3 v_01;
+    btVector3 v_10;
+    double turning = 0.0;
+  };
+  // A step's state that culling answers were made from, and for the step `bounds_at` how far any
+  // plane's depth less its limit can have moved since, per unit normal: for body 0's planes (body
+  // 1's points moving in body 0's frame) and for body 1's.
+  struct Snapshot {
+    long step = -1;
+    CullState state;
+    long bounds_at = -1;
+    double moved0 = 0.0;
+    double moved1 = 0.0;
+  };
+  static constexpr int kSnapshots = 64;
 
   // Walks the two trees for the pairs whose boxes, body1's in body0's frame, come within the skin.
   void MakeList(const btCompoundShape& compound0, const btCompoundShape& compound1,
@@ -59,17 +87,28 @@ class CompoundPairAlgorithm : public btActivatingCollisionAlgorithm {
   double MovedSinceList(const btTransform& X_01) const;
   void Release(PiecePair& pair);
   void ReleaseAll();
+  CullState StateNow(const btCollisionObjectWrapper* body0, const btCollisionObjectWrapper* body1,
+                     const btTransform& X_01) const;
+  // Whether the pair's remembered culling answer is still the answer (CullByPlanes's, bit for
+  // bit): what has changed since cannot change it.
+  bool CullHolds(const PiecePair& p, const btCollisionShape* shape0, const btCollisionShape* shape1,
+                 const CullState& now);
 
   double skin_;
   std::vector<PiecePair> pairs_;
   btManifoldArray manifolds_;  // scratch
   bool listed_ = false;
   btTransform listed_X_01_;
+  double radius0_ = 0.0;  // of body0's compound about its origin
   double radius1_ = 0.0;  // of body1's compound about its origin
   int revision0_ = -1;
   int revision1_ = -1;
   int layout0_ = -1;  // the compounds' user index 2: counts moves of their children
   int layout1_ = -1;
+  long step_ = 0;  // processCollision's calls
+  std::array<Snapshot, kSnapshots> snapshots_;
+  double time_step_ = 0.0;  // the world's (CollisionSettings)
+  bool remember_culling_ = true;
 };
 
 }  // namespace lama::physics

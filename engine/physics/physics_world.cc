@@ -228,6 +228,7 @@ struct PhysicsWorld::Impl {
     cs.exact_enabled = ws.exact_pin_in_hole;
     cs.exact_edge_tolerance = ws.exact_edge_tolerance_in * kInch;
     cs.time_step = ws.time_step_s;
+    cs.remember_culling = ws.remember_culling;
     InstallCollisionHooks(ws.contact_threshold_in * kInch, ws.sleep_after_s);
     // Absolute contact threshold: Bullet's default scales it with each shape's size, which for a
     // rod 1.2 in long would be 30 times the clearance.
@@ -333,6 +334,8 @@ struct PhysicsWorld::Impl {
     tag->piece = piece;
     tag->plane_normals = std::move(normals);
     tag->plane_offsets = std::move(offsets);
+    for (const btVector3& n : tag->plane_normals)
+      tag->plane_normal_length = std::max(tag->plane_normal_length, n.length());
     tag->friction = &friction;
     tag->settings = &cs;
     shape->setUserPointer(tag.get());
@@ -1346,6 +1349,7 @@ PhysicsWorld::Stats PhysicsWorld::stats() const {
   s.separated_pairs = impl_->cs.separated_pairs;
   s.piece_pairs = impl_->cs.piece_pairs;
   s.pair_lists = impl_->cs.pair_lists;
+  s.culling_remembered = impl_->cs.culling_remembered;
   s.steps = impl_->steps;
   s.step_wall_s = impl_->step_wall_s;
   s.busy_steps = impl_->busy_steps;

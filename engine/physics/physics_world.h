@@ -147,8 +147,9 @@ class PhysicsWorld {
     long separated_pairs = 0;  // ... and those spared it: shown beyond any contact
     long piece_pairs = 0;      // pairs of pieces put to the collision filter, since the start
     long pair_lists = 0;  // lists of piece pairs made for two bodies (compound_pair_collision.h)
-    int awake = 0;        // bodies awake (moving or kinematic, not asleep) after the last step
-    int riding = 0;       // parts riding with a carried part now
+    long culling_remembered = 0;  // culling answers for such pairs given again from memory
+    int awake = 0;   // bodies awake (moving or kinematic, not asleep) after the last step
+    int riding = 0;  // parts riding with a carried part now
     // Steps since the start and the wall time spent in them (Step(), the whole of it), all and
     // those that ended with more than kBusyManifolds manifolds: where parts slide in each other's
     // holes (docs/run.md, Speed).

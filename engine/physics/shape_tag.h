@@ -37,6 +37,8 @@ struct CollisionSettings {
   mutable long separated_pairs = 0;  // ... and those spared it: shown beyond any contact
   mutable long piece_pairs = 0;
   mutable long pair_lists = 0;  // lists of piece pairs made (compound_pair_collision.h)
+  bool remember_culling = true;
+  mutable long culling_remembered = 0;  // ... answers given again from memory (CullHolds)
 };
 
 // A hole face of a piece (part_pieces.h) in Bullet units, made once for the exact pin-in-hole
@@ -64,6 +66,7 @@ struct ShapeTag {
   // piece's faces. Empty for cylinders.
   std::vector<btVector3> plane_normals;
   std::vector<double> plane_offsets;
+  double plane_normal_length = 1.0;  // the longest of plane_normals (unit, to rounding)
   const FrictionTable* friction = nullptr;
   const CollisionSettings* settings = nullptr;
   // This shape does not collide with that body (the fingers and the part they hold).

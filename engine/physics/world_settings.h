@@ -58,6 +58,10 @@ struct WorldSettings {
   // boxes come within this of each other while they move less than it relative to each other
   // (compound_pair_collision.h); 0: Bullet's walk of both trees every step.
   double pair_list_skin_in = 0.005;
+  // The culling of those pairs (collision_hooks.h) is remembered, pair by pair, while what has
+  // changed since cannot change its answer (compound_pair_collision.h: CullHolds); false: worked
+  // out for every pair at every step (for comparisons: the same answers).
+  bool remember_culling = true;
   // Split-impulse position correction per step for penetrations (no energy is added).
   double contact_erp = 0.8;
   // The share of the split impulse's rotation that is applied. Bullet's default 0.1 applies the

@@ -472,6 +472,60 @@ TEST(PhysicsWorldTest, APinPassingAChamferedMouthRestsOnTheBoreExactly) {
   EXPECT_NEAR(chamfered.drop, square.drop, 2e-6);
 }
 
+// The pin settling in the near boss of the piston and pushed on into the far one, its pose at every
+// step.
+struct PushedPin {
+  std::vector<double> poses;
+  PhysicsWorld::Stats stats;
+};
+PushedPin PushAndTwistPin(const WorldSettings& ws) {
+  const SceneModel s = LoadScene(std::string(LAMA_SOURCE_DIR) + "/scenes/enya15_parts.yaml");
+  PhysicsWorld w(s, ws);
+  AddPistonWithItsPinHoleAlongX(&w, s);
+  const Eigen::Matrix3d along_x = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).matrix();
+  const BodyId pin =
+      w.AddPart(s.FindPart("PISTON-PIN"), RigidTransform(along_x, Eigen::Vector3d(0.075, 0, 1)));
+  w.SetSleepAllowed(pin, false);
+  PushedPin out;
+  const long n = std::lround(0.6 / w.settings().time_step_s);
+  for (long i = 0; i < n; ++i) {
+    // Settling in the near boss for 0.2 s, tipping down in its clearance; then pushed in and back
+    // out, 0.05 s each way.
+    const double t = static_cast<double>(i) * w.settings().time_step_s;
+    if (t > 0.2)
+      w.ApplyForce(pin, Eigen::Vector3d(std::fmod(t, 0.1) < 0.05 ? -0.014 : 0.014, 0, 0));
+    w.Step();
+    const RigidTransform X = w.Pose(pin);
+    for (int k = 0; k < 3; ++k) out.poses.push_back(X.translation()[k]);
+    for (int k = 0; k < 9; ++k) out.poses.push_back(X.rotation()(k / 3, k % 3));
+  }
+  out.stats = w.stats();
+  return out;
+}
+
+// The culling's answers for two parts' pieces are remembered while what has changed since cannot
+// change them (compound_pair_collision.h): the pin runs the same course, bit for bit, as with
+// every answer worked out at every step, and most answers come from memory.
+TEST(PhysicsWorldTest, RememberedCullingAnswersAsWorkingItOutDoes) {
+  WorldSettings every_step;
+  every_step.remember_culling = false;
+  const PushedPin worked = PushAndTwistPin(every_step);
+  const PushedPin remembered = PushAndTwistPin(WorldSettings{});
+  EXPECT_EQ(worked.stats.culling_remembered, 0);
+  EXPECT_GT(remembered.stats.culling_remembered, remembered.stats.piece_pairs / 2);
+  EXPECT_EQ(worked.stats.piece_pairs, remembered.stats.piece_pairs);
+  ASSERT_EQ(worked.poses.size(), remembered.poses.size());
+  EXPECT_TRUE(worked.poses == remembered.poses);
+  // It slid in the bosses, in and out.
+  double lo = 1.0;
+  double hi = -1.0;
+  for (std::size_t k = 0; k < remembered.poses.size(); k += 12) {
+    lo = std::min(lo, remembered.poses[k]);
+    hi = std::max(hi, remembered.poses[k]);
+  }
+  EXPECT_GT(hi - lo, 0.05);
+}
+
 TEST(PhysicsWorldTest, HolesGetEnoughPieces) {
   PhysicsWorld w(Scene(), WorldSettings{});
   // The tightest fit in the scene is the pin in the ring: 0.0005 in; corners within a tenth.
