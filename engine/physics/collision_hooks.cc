@@ -97,13 +97,18 @@ bool OnContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int
 
 }  // namespace
 
-CullStart StartCull(const btCollisionShape* a, const btCollisionShape* b) {
+CullStart CullKind(const btCollisionShape* a, const btCollisionShape* b) {
   const ShapeTag* ta = TagOf(a);
   const ShapeTag* tb = TagOf(b);
   if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return CullStart::kMayTouch;
-  ++ta->settings->piece_pairs;
   if (ta->ignore_body == tb->body || tb->ignore_body == ta->body) return CullStart::kIgnored;
   return CullStart::kPlanes;
+}
+
+CullStart StartCull(const btCollisionShape* a, const btCollisionShape* b) {
+  const CullStart kind = CullKind(a, b);
+  if (kind != CullStart::kMayTouch) ++TagOf(a)->settings->piece_pairs;
+  return kind;
 }
 
 CullAnswer CullByPlanes(const btCollisionShape* a, const btTransform& X_WA,

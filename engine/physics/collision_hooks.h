@@ -31,6 +31,8 @@ enum class CullStart {
   kPlanes,    // up to the planes
 };
 CullStart StartCull(const btCollisionShape* a, const btCollisionShape* b);
+// The same answer, the pair not counted.
+CullStart CullKind(const btCollisionShape* a, const btCollisionShape* b);
 // The planes' answer, and how far it was from changing, for each shape's planes: by how much the
 // separating plane cleared the other shape, or by how much the plane nearest to separating it
 // fell short (Bullet units; infinite where no plane can separate, or where b's planes were not

@@ -164,22 +164,14 @@ CompoundPairAlgorithm::CullState CompoundPairAlgorithm::StateNow(
   now.v_10 = btVector3(0, 0, 0);
   const btRigidBody* r0 = btRigidBody::upcast(body0->getCollisionObject());
   const btRigidBody* r1 = btRigidBody::upcast(body1->getCollisionObject());
-  const ShapeTag* t0 =
-      TagOf(body0->getCollisionShape()->isCompound()
-                ? static_cast<const btCompoundShape*>(body0->getCollisionShape())->getChildShape(0)
-                : body0->getCollisionShape());
-  const ShapeTag* t1 =
-      TagOf(body1->getCollisionShape()->isCompound()
-                ? static_cast<const btCompoundShape*>(body1->getCollisionShape())->getChildShape(0)
-                : body1->getCollisionShape());
-  if (r0 != nullptr && r1 != nullptr && t0 != nullptr && t1 != nullptr) {
+  if (r0 != nullptr && r1 != nullptr) {
     // As the culling's own (collision_hooks.cc), for the bodies' frames.
     now.v_01 = body0->getWorldTransform().getBasis().transpose() *
                (r1->getLinearVelocity() - r0->getLinearVelocity());
     now.v_10 = body1->getWorldTransform().getBasis().transpose() *
                (r0->getLinearVelocity() - r1->getLinearVelocity());
-    now.turning = r0->getAngularVelocity().length() * t0->body_radius +
-                  r1->getAngularVelocity().length() * t1->body_radius;
+    now.turn0 = r0->getAngularVelocity().length();
+    now.turn1 = r1->getAngularVelocity().length();
   }
   return now;
 }
@@ -203,16 +195,22 @@ bool CompoundPairAlgorithm::CullHolds(const PiecePair& p, const btCollisionShape
     for (int i = 0; i < 3; ++i) f2 += (R[i] - R0[i]).length2();
     const double f = std::sqrt(f2);
     const double reach = 1.5 * time_step_;
-    const double turned = std::abs(now.turning - then.turning);
     snap.moved0 = (now.X_01.getOrigin() - then.X_01.getOrigin()).length() + f * radius1_ +
-                  reach * ((now.v_01 - then.v_01).length() + turned);
+                  reach * (now.v_01 - then.v_01).length();
     snap.moved1 = (now.X_10.getOrigin() - then.X_10.getOrigin()).length() + f * radius0_ +
-                  reach * ((now.v_10 - then.v_10).length() + turned);
+                  reach * (now.v_10 - then.v_10).length();
+    snap.turned0 = reach * std::abs(now.turn0 - then.turn0);
+    snap.turned1 = reach * std::abs(now.turn1 - then.turn1);
     snap.bounds_at = step_;
   }
-  // Depths and limits move along a plane's normal: times its length (unit, to rounding).
-  const double bound0 = TagOf(shape0)->plane_normal_length * snap.moved0 * (1 + 1e-9) + 1e-9;
-  const double bound1 = TagOf(shape1)->plane_normal_length * snap.moved1 * (1 + 1e-9) + 1e-9;
+  // The limits' turning term: each body's turning speed times its radius (as the pieces' tags
+  // have it). Depths and limits move along a plane's normal: times its length (unit, to
+  // rounding).
+  const ShapeTag& t0 = *TagOf(shape0);
+  const ShapeTag& t1 = *TagOf(shape1);
+  const double turned = snap.turned0 * t0.body_radius + snap.turned1 * t1.body_radius;
+  const double bound0 = t0.plane_normal_length * (snap.moved0 + turned) * (1 + 1e-9) + 1e-9;
+  const double bound1 = t1.plane_normal_length * (snap.moved1 + turned) * (1 + 1e-9) + 1e-9;
   const CullAnswer& c = p.cull;
   const bool holds = c.touch         ? bound0 < c.slack_a && bound1 < c.slack_b
                      : c.culled_by_a ? bound0 < c.slack_a
@@ -266,9 +264,24 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   ++step_;
   CullState now;
   bool have_now = false;
+  const bool culling = gCompoundCompoundChildShapePairCallback != nullptr;
   for (PiecePair& p : pairs_) {
     const btCollisionShape* shape0 = compound0.getChildShape(p.child0);
     const btCollisionShape* shape1 = compound1.getChildShape(p.child1);
+    // A pair with no algorithm that the culling turns away whatever its boxes say (one ignores
+    // the other, or its remembered answer that it is culled holds) is passed over: the boxes'
+    // test could only have sent it on to the culling, and failing it releases nothing.
+    if (culling && p.algorithm == nullptr) {
+      const CullStart kind = CullKind(shape0, shape1);
+      if (kind == CullStart::kIgnored) continue;
+      if (kind == CullStart::kPlanes && p.culled_at >= 0 && !p.cull.touch) {
+        if (!have_now) {
+          now = StateNow(body0, body1, X_01);
+          have_now = true;
+        }
+        if (CullHolds(p, shape0, shape1, now)) continue;
+      }
+    }
     const btTransform X_W0c = X_W0 * compound0.getChildTransform(p.child0);
     const btTransform X_W1c = X_W1 * compound1.getChildTransform(p.child1);
     btVector3 lo0;
@@ -284,7 +297,7 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     // The world's culling (collision_hooks.h), the hook Bullet's compound pairs call when it is
     // installed, given the pieces' transforms made above.
     // Its answer is remembered while it cannot have changed (CullHolds).
-    if (gCompoundCompoundChildShapePairCallback != nullptr) {
+    if (culling) {
       const CullStart start = StartCull(shape0, shape1);
       if (start == CullStart::kIgnored) continue;
       if (start == CullStart::kPlanes) {

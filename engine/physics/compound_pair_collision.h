@@ -59,14 +59,15 @@ class CompoundPairAlgorithm : public btActivatingCollisionAlgorithm {
     long culled_at = -1;
   };
   // The two bodies as the culling sees them at one step: body 1 in body 0's frame and back, each
-  // one's velocity relative to the other in the other's frame, their turning speeds times their
-  // radii.
+  // one's velocity relative to the other in the other's frame (zero unless both are rigid
+  // bodies, as the culling has them), and each one's turning speed.
   struct CullState {
     btTransform X_01;
     btTransform X_10;
     btVector3 v_01;
     btVector3 v_10;
-    double turning = 0.0;
+    double turn0 = 0.0;
+    double turn1 = 0.0;
   };
   // A step's state that culling answers were made from, and for the step `bounds_at` how far any
   // plane's depth less its limit can have moved since, per unit normal: for body 0's planes (body
@@ -77,6 +78,8 @@ class CompoundPairAlgorithm : public btActivatingCollisionAlgorithm {
     long bounds_at = -1;
     double moved0 = 0.0;
     double moved1 = 0.0;
+    double turned0 = 0.0;  // a step and a half of the change of each body's turning speed
+    double turned1 = 0.0;
   };
   static constexpr int kSnapshots = 64;
 
