@@ -105,11 +105,7 @@ CullStart CullKind(const btCollisionShape* a, const btCollisionShape* b) {
   return CullStart::kPlanes;
 }
 
-CullStart StartCull(const btCollisionShape* a, const btCollisionShape* b) {
-  const CullStart kind = CullKind(a, b);
-  if (kind != CullStart::kMayTouch) ++TagOf(a)->settings->piece_pairs;
-  return kind;
-}
+void CountCulled(const btCollisionShape* a) { ++TagOf(a)->settings->piece_pairs; }
 
 CullAnswer CullByPlanes(const btCollisionShape* a, const btTransform& X_WA,
                         const btCollisionShape* b, const btTransform& X_WB) {
@@ -130,24 +126,12 @@ CullAnswer CullByPlanes(const btCollisionShape* a, const btTransform& X_WA,
   return answer;
 }
 
-bool ShapesMayTouch(const btCollisionShape* a, const btTransform& X_WA, const btCollisionShape* b,
-                    const btTransform& X_WB) {
-  switch (StartCull(a, b)) {
-    case CullStart::kMayTouch:
-      return true;
-    case CullStart::kIgnored:
-      return false;
-    case CullStart::kPlanes:
-      break;
-  }
-  return CullByPlanes(a, X_WA, b, X_WB).touch;
-}
-
 bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b) {
-  const ShapeTag* ta = TagOf(a);
-  const ShapeTag* tb = TagOf(b);
-  if (ta == nullptr || tb == nullptr || ta->settings == nullptr) return true;
-  return ShapesMayTouch(a, ta->WorldTransform(), b, tb->WorldTransform());
+  const CullStart kind = CullKind(a, b);
+  if (kind == CullStart::kMayTouch) return true;
+  CountCulled(a);
+  if (kind == CullStart::kIgnored) return false;
+  return CullByPlanes(a, TagOf(a)->WorldTransform(), b, TagOf(b)->WorldTransform()).touch;
 }
 
 void InstallCollisionHooks(double contact_breaking_threshold, double deactivation_time) {

@@ -18,21 +18,17 @@ void InstallCollisionHooks(double contact_breaking_threshold, double deactivatio
 // Culling: false when a plane of one shape separates the other by more than the pair's reach.
 // Exposed for tests.
 bool ShapesMayTouch(const btCollisionShape* a, const btCollisionShape* b);
-// The same, given the shapes' world transforms (the child transforms of two compounds the caller
-// has made for the narrow phase): the same answer, without making them again.
-bool ShapesMayTouch(const btCollisionShape* a, const btTransform& X_WA, const btCollisionShape* b,
-                    const btTransform& X_WB);
 
-// ShapesMayTouch in two parts, for callers that remember its answers
-// (compound_pair_collision.h). StartCull counts the pair and answers what needs no geometry:
+// ShapesMayTouch in parts, for callers that remember its answers (compound_pair_collision.h).
+// CullKind answers what needs no geometry:
 enum class CullStart {
   kMayTouch,  // a shape has no tag: no culling
   kIgnored,   // one ignores the other's body (the fingers and the part they hold)
   kPlanes,    // up to the planes
 };
-CullStart StartCull(const btCollisionShape* a, const btCollisionShape* b);
-// The same answer, the pair not counted.
 CullStart CullKind(const btCollisionShape* a, const btCollisionShape* b);
+// Counts a pair of tagged shapes as put to the culling (CollisionSettings::piece_pairs).
+void CountCulled(const btCollisionShape* a);
 // The planes' answer, and how far it was from changing, for each shape's planes: by how much the
 // separating plane cleared the other shape, or by how much the plane nearest to separating it
 // fell short (Bullet units; infinite where no plane can separate, or where b's planes were not

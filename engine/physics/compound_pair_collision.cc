@@ -262,8 +262,15 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
   const double threshold = result->m_closestPointDistanceThreshold;
   const btVector3 grow(threshold, threshold, threshold);
   ++step_;
-  CullState now;
+  CullState now;  // made at the first pair that needs it
   bool have_now = false;
+  auto state_now = [&]() -> const CullState& {
+    if (!have_now) {
+      now = StateNow(body0, body1, X_01);
+      have_now = true;
+    }
+    return now;
+  };
   const bool culling = gCompoundCompoundChildShapePairCallback != nullptr;
   for (PiecePair& p : pairs_) {
     const btCollisionShape* shape0 = compound0.getChildShape(p.child0);
@@ -271,16 +278,12 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     // A pair with no algorithm that the culling turns away whatever its boxes say (one ignores
     // the other, or its remembered answer that it is culled holds) is passed over: the boxes'
     // test could only have sent it on to the culling, and failing it releases nothing.
-    if (culling && p.algorithm == nullptr) {
-      const CullStart kind = CullKind(shape0, shape1);
+    const CullStart kind = culling ? CullKind(shape0, shape1) : CullStart::kMayTouch;
+    if (p.algorithm == nullptr) {
       if (kind == CullStart::kIgnored) continue;
-      if (kind == CullStart::kPlanes && p.culled_at >= 0 && !p.cull.touch) {
-        if (!have_now) {
-          now = StateNow(body0, body1, X_01);
-          have_now = true;
-        }
-        if (CullHolds(p, shape0, shape1, now)) continue;
-      }
+      if (kind == CullStart::kPlanes && p.culled_at >= 0 && !p.cull.touch &&
+          CullHolds(p, shape0, shape1, state_now()))
+        continue;
     }
     const btTransform X_W0c = X_W0 * compound0.getChildTransform(p.child0);
     const btTransform X_W1c = X_W1 * compound1.getChildTransform(p.child1);
@@ -297,26 +300,20 @@ void CompoundPairAlgorithm::processCollision(const btCollisionObjectWrapper* bod
     // The world's culling (collision_hooks.h), the hook Bullet's compound pairs call when it is
     // installed, given the pieces' transforms made above.
     // Its answer is remembered while it cannot have changed (CullHolds).
-    if (culling) {
-      const CullStart start = StartCull(shape0, shape1);
-      if (start == CullStart::kIgnored) continue;
-      if (start == CullStart::kPlanes) {
-        if (!have_now) {
-          now = StateNow(body0, body1, X_01);
-          have_now = true;
+    if (kind != CullStart::kMayTouch) CountCulled(shape0);
+    if (kind == CullStart::kIgnored) continue;
+    if (kind == CullStart::kPlanes) {
+      if (!CullHolds(p, shape0, shape1, state_now())) {
+        p.cull = CullByPlanes(shape0, X_W0c, shape1, X_W1c);
+        p.culled_at = step_;
+        Snapshot& snap = snapshots_[static_cast<std::size_t>(step_ % kSnapshots)];
+        if (snap.step != step_) {
+          snap.step = step_;
+          snap.state = now;
+          snap.bounds_at = -1;
         }
-        if (!CullHolds(p, shape0, shape1, now)) {
-          p.cull = CullByPlanes(shape0, X_W0c, shape1, X_W1c);
-          p.culled_at = step_;
-          Snapshot& snap = snapshots_[static_cast<std::size_t>(step_ % kSnapshots)];
-          if (snap.step != step_) {
-            snap.step = step_;
-            snap.state = now;
-            snap.bounds_at = -1;
-          }
-        }
-        if (!p.cull.touch) continue;
       }
+      if (!p.cull.touch) continue;
     }
     const btCollisionObjectWrapper wrap0(body0, shape0, body0->getCollisionObject(), X_W0c, -1,
                                          p.child0);

@@ -118,9 +118,6 @@ bool PackedSolver::Packable(btTypedConstraint** constraints, int num_constraints
   if (m_resolveSingleConstraintRowGeneric != getScalarConstraintRowSolverGeneric() ||
       m_resolveSingleConstraintRowLowerLimit != getScalarConstraintRowSolverLowerLimit())
     return false;
-  if (m_tmpSolverContactFrictionConstraintPool.size() != 0 &&
-      (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS) == 0)
-    return false;
   // Bullet's iterations call each enabled constraint's solveConstraintObsolete, which only the
   // cone twist has, after finding its bodies' solver bodies (made now if they were not yet).
   for (int i = 0; i < num_constraints; ++i) {
